@@ -1,0 +1,1 @@
+# bench/: benchmarks (figures printed, never asserted in tests).

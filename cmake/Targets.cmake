@@ -1,0 +1,34 @@
+# Helpers that give every project target the same warnings and optimisation flags.
+
+function(aerial_lift_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  if(AERIAL_LIFT_NATIVE)
+    target_compile_options(${target} PRIVATE -march=native)
+  endif()
+  target_compile_definitions(${target} PRIVATE AERIAL_LIFT_VERSION="${PROJECT_VERSION}")
+endfunction()
+
+# aerial_lift_library(NAME SOURCES ... DEPENDS ...): a static library of the project whose public
+# headers live under include/ (or the module's own include/ folder).
+function(aerial_lift_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;INCLUDE" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  if(ARG_INCLUDE)
+    target_include_directories(${name} PUBLIC ${ARG_INCLUDE})
+  else()
+    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  endif()
+  target_link_libraries(${name} PUBLIC ${ARG_DEPENDS})
+  aerial_lift_target_defaults(${name})
+endfunction()
+
+# aerial_lift_test(NAME SOURCES ... DEPENDS ...): one GoogleTest executable registered with CTest;
+# tests run from the repository root so that ../shared/ resolves as documented.
+function(aerial_lift_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} aerial_lift_testing GTest::gtest_main)
+  aerial_lift_target_defaults(${name})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "AERIAL_LIFT_BIN=$<TARGET_FILE:aerial_lift>")
+endfunction()

@@ -1,0 +1,31 @@
+#pragma once
+// A block of points as every point reader produces and every point writer consumes them, so that
+// clouds of any size stream through the tool in chunks (structure of arrays; an attribute vector is
+// either empty, meaning "absent", or as long as `positions`).
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace aerial_lift {
+
+using Rgb8 = std::array<std::uint8_t, 3>;
+
+struct PointChunk {
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Eigen::Vector3f> normals;
+  std::vector<Rgb8> colors;
+  std::vector<std::uint8_t> classes;        // ids of the scene's class table (0 = unlabelled)
+  std::vector<std::uint32_t> building_ids;  // 0 = no building
+  std::vector<std::uint8_t> confidences;    // 0..255 (max softmax * 255)
+
+  std::size_t size() const { return positions.size(); }
+  bool empty() const { return positions.empty(); }
+  void clear();
+  void resize(std::size_t count, bool normals, bool colors, bool labels);
+};
+
+}  // namespace aerial_lift

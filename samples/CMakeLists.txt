@@ -1,0 +1,1 @@
+# samples/: the synthetic aerial city generator.

@@ -1,0 +1,11 @@
+# GoogleTest suites through CTest, mirroring the modules.
+include(GoogleTest)
+add_subdirectory(support)
+add_subdirectory(core)
+add_subdirectory(geo)
+add_subdirectory(pointcloud)
+add_subdirectory(scene)
+add_subdirectory(cluster)
+add_subdirectory(eval)
+add_subdirectory(exporters)
+add_subdirectory(cli)

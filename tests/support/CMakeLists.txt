@@ -1,0 +1,4 @@
+add_library(aerial_lift_testing STATIC test_support.cc)
+target_include_directories(aerial_lift_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(aerial_lift_testing PUBLIC aerial_lift_core GTest::gtest)
+aerial_lift_target_defaults(aerial_lift_testing)
