@@ -2,5 +2,7 @@
 add_subdirectory(core)
 add_subdirectory(pointcloud)
 add_subdirectory(scene)
+add_subdirectory(geometry)
+add_subdirectory(field)
 add_subdirectory(cluster)
 add_subdirectory(eval)

@@ -1,1 +1,4 @@
-# (module not written yet)
+aerial_lift_test(geo_tests
+  SOURCES crs_test.cc crs_transform_test.cc external_tools.cc georeference_test.cc
+          similarity_test.cc
+  DEPENDS aerial_lift_geo)

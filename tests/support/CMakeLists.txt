@@ -1,4 +1,9 @@
-add_library(aerial_lift_testing STATIC test_support.cc)
+add_library(aerial_lift_testing STATIC scene_builder.cc test_support.cc)
 target_include_directories(aerial_lift_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aerial_lift_testing PUBLIC aerial_lift_core GTest::gtest)
+target_link_libraries(aerial_lift_testing PUBLIC aerial_lift_core aerial_lift_scene GTest::gtest)
 aerial_lift_target_defaults(aerial_lift_testing)
+
+# Writes the mini scene (tests/support/scene_builder.h) into a folder: samples/mini_scene was made with it.
+add_executable(write_mini_scene write_mini_scene.cc)
+target_link_libraries(write_mini_scene PRIVATE aerial_lift_testing)
+aerial_lift_target_defaults(write_mini_scene)

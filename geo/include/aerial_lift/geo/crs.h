@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "aerial_lift/geo/geodetic_point.h"
+
 namespace aerial_lift {
 
 struct Crs {
@@ -21,5 +23,17 @@ struct Crs {
   // OGC definition URL, e.g. "https://www.opengis.net/def/crs/EPSG/0/32650" (empty for ENU).
   std::string ogcUrl() const;
 };
+
+// WGS 84 / UTM zone `zone` (1..60), northern or southern hemisphere; name and single-line WKT1
+// come from GDAL (OGRSpatialReference::importFromEPSG, FORMAT=WKT1_GDAL). Throws Error when the
+// zone is out of range or GDAL cannot read the definition (PROJ database proj.db missing).
+Crs utmCrs(int zone, bool north);
+
+// The local East-North-Up frame (metres) tangent to the WGS 84 ellipsoid at `origin`.
+Crs localEnuCrs(const GeodeticPoint& origin);
+
+// The standard UTM zone of a position (GeographicLib::UTMUPS::StandardZone, which applies the
+// Norway and Svalbard exceptions); 0 north of 84°N and south of 80°S, where UPS applies.
+int standardUtmZone(double lat, double lon);
 
 }  // namespace aerial_lift

@@ -1,0 +1,55 @@
+#pragma once
+// The scene's georeference (geo.json): the WGS 84 origin of the local East-North-Up frame, the
+// similarity from the model (COLMAP) frame to ENU, and the output CRS it selects or forces.
+
+#include <Eigen/Core>
+#include <GeographicLib/LocalCartesian.hpp>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "aerial_lift/geo/crs.h"
+#include "aerial_lift/geo/geodetic_point.h"
+#include "aerial_lift/geo/similarity.h"
+
+namespace aerial_lift {
+
+class Georeference {
+ public:
+  // {"origin": {"lat", "lon", "height"}, "model_to_enu": {"scale", "rotation", "translation"},
+  //  "crs": optional, as resolveCrs() accepts}. Errors name the file and the problem in one line.
+  static Georeference fromJsonFile(const std::filesystem::path& path);
+  static Georeference fromJson(const nlohmann::json& json, const std::string& source_for_errors);
+  // The ENU frame at this origin is the model frame (identity similarity), no forced CRS.
+  static Georeference atOrigin(double lat, double lon, double height);
+  nlohmann::json toJson() const;
+
+  const GeodeticPoint& origin() const { return origin_; }
+  const Similarity3& modelToEnuTransform() const { return model_to_enu_; }
+
+  Eigen::Vector3d modelToEnu(const Eigen::Vector3d& model) const;
+  Eigen::Vector3d enuToModel(const Eigen::Vector3d& enu) const;
+  GeodeticPoint enuToGeodetic(const Eigen::Vector3d& enu) const;
+  Eigen::Vector3d geodeticToEnu(const GeodeticPoint& point) const;
+
+  // The forced CRS of geo.json, else the UTM zone of the origin.
+  const Crs& defaultCrs() const { return default_crs_; }
+  // request: "" (defaultCrs), "utm" (UTM zone of the origin), "enu" (local ENU), or
+  // "EPSG:326zz" / "EPSG:327zz" (any UTM zone); case-insensitive. Anything else throws an Error
+  // naming the request and what is supported.
+  Crs resolveCrs(const std::string& request) const;
+
+ private:
+  Georeference(const GeodeticPoint& origin, const Similarity3& model_to_enu,
+               std::optional<Crs> forced_crs, const std::string& source_for_errors);
+
+  GeodeticPoint origin_;
+  Similarity3 model_to_enu_;
+  Similarity3 enu_to_model_;
+  GeographicLib::LocalCartesian enu_frame_;
+  std::optional<Crs> forced_crs_;
+  Crs default_crs_;
+};
+
+}  // namespace aerial_lift

@@ -1,0 +1,90 @@
+#pragma once
+// Multiresolution hash encoding (Müller et al., instant-ngp) over the field's normalised box
+// [0,1]^3: L levels of F features, each level a dense grid while it fits in 2^T entries and a
+// spatial hash (XOR of coordinates times large primes) beyond; trilinear interpolation with its
+// analytic gradient. The box is a cuboid, so each axis gets a resolution proportional to its
+// extent (StreetSurf): aerial scenes are wide and flat.
+//
+// Features are written column-major, one column of L*F values per sample, as the MLPs take them.
+// Work is split by level (TBB), which keeps each level's table hot in cache and lets the backward
+// pass scatter gradients without atomics.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace aerial_lift {
+
+struct HashGridConfig {
+  int levels = 16;
+  int features_per_level = 2;
+  int log2_table_size = 19;
+  int coarsest_resolution = 16;  // along the longest axis of the box
+  int finest_resolution = 2048;  // along the longest axis of the box
+};
+
+// Gradient of the grid's parameters, kept sparse: only the entries a batch touched are listed,
+// so the optimiser and the reset cost what the batch cost, not the table size.
+class SparseGridGradient {
+ public:
+  void resize(std::size_t parameters, int levels, const std::vector<std::size_t>& level_offsets,
+              int features);
+  std::vector<float>& values() { return values_; }
+  const std::vector<float>& values() const { return values_; }
+  // Entry indices (in units of features, relative to the whole table) touched since clear().
+  const std::vector<std::uint32_t>& touched(int level) const { return touched_[level]; }
+  int levels() const { return static_cast<int>(touched_.size()); }
+  int features() const { return features_; }
+  // Adds `g` (features_ values) to entry `entry` of `level`; only one thread per level.
+  void add(int level, std::uint32_t entry, const float* g);
+  // Zeroes the touched entries and forgets them.
+  void clear();
+
+ private:
+  std::vector<float> values_;
+  std::vector<std::vector<std::uint32_t>> touched_;
+  std::vector<std::vector<std::uint64_t>> seen_;  // bitmap per level
+  std::vector<std::size_t> level_offsets_;
+  int features_ = 2;
+};
+
+class HashGridEncoding {
+ public:
+  HashGridEncoding(const HashGridConfig& config, const Eigen::Vector3d& box_extent, std::uint64_t seed);
+
+  const HashGridConfig& config() const { return config_; }
+  int outputDims() const { return config_.levels * config_.features_per_level; }
+  std::size_t parameterCount() const { return parameters_.size(); }
+  std::vector<float>& parameters() { return parameters_; }
+  const std::vector<float>& parameters() const { return parameters_; }
+  // Grid resolution (cells) of a level along each axis, and whether the level is hashed.
+  Eigen::Vector3i resolution(int level) const { return levels_[level].resolution; }
+  bool hashed(int level) const { return levels_[level].hashed; }
+
+  // positions: n samples, 3 floats each, in [0,1]^3 (clamped); features: outputDims() x n.
+  void forward(const float* positions, std::size_t n, float* features) const;
+  // feature_gradients: outputDims() x n, as forward wrote the features.
+  void backward(const float* positions, std::size_t n, const float* feature_gradients,
+                SparseGridGradient& gradient) const;
+  SparseGridGradient makeGradient() const;
+
+ private:
+  struct Level {
+    Eigen::Vector3i resolution;  // cells per axis
+    bool hashed = false;
+    std::size_t offset = 0;      // first entry of the level (in entries of F features)
+    std::uint32_t size = 0;      // entries in the level
+  };
+  struct Corners {
+    std::uint32_t entry[8];
+    float weight[8];
+  };
+  void corners(const Level& level, const float* position, Corners& out) const;
+
+  HashGridConfig config_;
+  std::vector<Level> levels_;
+  std::vector<float> parameters_;
+};
+
+}  // namespace aerial_lift

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs everything aerial_lift needs on a fresh Debian 12 machine: the build toolchain, the
+# libraries (all Debian packages), the tools the test suite checks our files with (COLMAP, Draco,
+# GDAL, PROJ, PostGIS, Chromium) and the npm packages of tests/js. Run as root (or with sudo).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update
+$SUDO apt-get install -y --no-install-recommends \
+  build-essential cmake ninja-build pkg-config git ca-certificates \
+  libpcl-dev libcgal-dev libgeographiclib-dev libopenmesh-dev libdraco-dev libeigen3-dev \
+  libopencv-dev libtbb-dev libgdal-dev nlohmann-json3-dev libcli11-dev libembree-dev \
+  libnanoflann-dev libgtest-dev libgmock-dev \
+  colmap draco gdal-bin python3-gdal proj-bin
+# Node.js for the independent JavaScript readers (the machine's own Node.js if it has one).
+if ! command -v npm >/dev/null 2>&1; then
+  $SUDO apt-get install -y --no-install-recommends nodejs npm
+fi
+
+if [ -f tests/js/package-lock.json ]; then
+  npm ci --prefix tests/js --no-audit --no-fund
+fi

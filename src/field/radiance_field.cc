@@ -1,0 +1,79 @@
+#include "aerial_lift/field/radiance_field.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "aerial_lift/field/spherical_harmonics.h"
+
+namespace aerial_lift {
+
+nlohmann::json RadianceFieldConfig::toJson() const {
+  return {{"encoding",
+           {{"otype", "HashGrid"},
+            {"n_levels", grid.levels},
+            {"n_features_per_level", grid.features_per_level},
+            {"log2_hashmap_size", grid.log2_table_size},
+            {"base_resolution", grid.coarsest_resolution},
+            {"finest_resolution", grid.finest_resolution}}},
+          {"density_network", {{"n_neurons", density_hidden}, {"n_hidden_layers", 1}, {"n_output_dims", geometry_features}}},
+          {"colour_network", {{"n_neurons", colour_hidden}, {"n_hidden_layers", colour_hidden_layers}}}};
+}
+
+RadianceFieldConfig RadianceFieldConfig::fromJson(const nlohmann::json& json) {
+  RadianceFieldConfig config;
+  const auto& e = json.at("encoding");
+  config.grid.levels = e.value("n_levels", config.grid.levels);
+  config.grid.features_per_level = e.value("n_features_per_level", config.grid.features_per_level);
+  config.grid.log2_table_size = e.value("log2_hashmap_size", config.grid.log2_table_size);
+  config.grid.coarsest_resolution = e.value("base_resolution", config.grid.coarsest_resolution);
+  config.grid.finest_resolution = e.value("finest_resolution", config.grid.finest_resolution);
+  config.density_hidden = json.at("density_network").value("n_neurons", config.density_hidden);
+  config.geometry_features = json.at("density_network").value("n_output_dims", config.geometry_features);
+  config.colour_hidden = json.at("colour_network").value("n_neurons", config.colour_hidden);
+  config.colour_hidden_layers = json.at("colour_network").value("n_hidden_layers", config.colour_hidden_layers);
+  return config;
+}
+
+RadianceField::RadianceField(const RadianceFieldConfig& config, const SceneBox& box, std::uint64_t seed)
+    : config_(config),
+      density_bias_(static_cast<float>(-std::log(box.longestSide()))),
+      grid_(config.grid, box.extent(), seed),
+      density_({config.grid.levels * config.grid.features_per_level, config.density_hidden, 1, config.geometry_features},
+               seed + 1),
+      colour_({config.geometry_features + kShValues, config.colour_hidden, config.colour_hidden_layers, 3}, seed + 2) {}
+
+float RadianceField::density(float raw) const { return std::exp(std::clamp(raw + density_bias_, -15.0f, 15.0f)); }
+
+void RadianceField::evaluateGeometry(const float* positions, std::size_t n, Geometry& out, Mlp::Cache* cache) const {
+  out.encoded.resize(grid_.outputDims(), static_cast<Eigen::Index>(n));
+  grid_.forward(positions, n, out.encoded.data());
+  density_.forward(out.encoded, out.features, cache);
+  out.sigma.resize(n);
+  for (std::size_t i = 0; i < n; ++i) out.sigma[i] = density(out.features(0, static_cast<Eigen::Index>(i)));
+}
+
+void RadianceField::evaluateDensity(const std::vector<float>& positions, std::vector<float>& sigma) const {
+  Geometry geometry;
+  evaluateGeometry(positions.data(), positions.size() / 3, geometry, nullptr);
+  sigma = std::move(geometry.sigma);
+}
+
+void RadianceField::evaluateColour(const Eigen::MatrixXf& features, const float* directions, Eigen::MatrixXf& input,
+                                   Eigen::MatrixXf& rgb, Mlp::Cache* cache) const {
+  const Eigen::Index n = features.cols();
+  const int g = config_.geometry_features;
+  input.resize(g + kShValues, n);
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 4096), [&](const auto& range) {
+    for (Eigen::Index i = range.begin(); i < range.end(); ++i) {
+      input.col(i).head(g) = features.col(i);
+      sphericalHarmonicsDegree4(directions + 3 * i, input.col(i).data() + g);
+    }
+  });
+  colour_.forward(input, rgb, cache);
+  rgb = (1.0f + (-rgb.array()).exp()).inverse().matrix();
+}
+
+}  // namespace aerial_lift

@@ -1,0 +1,3 @@
+aerial_lift_test(field_tests
+  SOURCES gradient_check_test.cc
+  DEPENDS aerial_lift_field)

@@ -1,0 +1,150 @@
+// Every analytic gradient of the field against central finite differences.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "aerial_lift/field/hash_grid.h"
+#include "aerial_lift/field/mlp.h"
+#include "aerial_lift/field/volume_rendering.h"
+
+namespace aerial_lift {
+namespace {
+
+// Loss = sum(c .* f(x)) with fixed random c, so d(loss)/d(f) = c.
+TEST(GradientCheck, HashGridParameters) {
+  HashGridConfig config;
+  config.levels = 4;
+  config.log2_table_size = 8;  // small table: the fine levels are hashed
+  config.coarsest_resolution = 2;
+  config.finest_resolution = 16;
+  HashGridEncoding grid(config, {3.0, 2.0, 1.0}, 5);
+  ASSERT_FALSE(grid.hashed(0));
+  ASSERT_TRUE(grid.hashed(3));
+  std::mt19937 random(1);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (float& p : grid.parameters()) p = unit(random) - 0.5f;
+  const int n = 7;
+  std::vector<float> positions(3 * n);
+  for (float& p : positions) p = unit(random);
+  std::vector<float> c(grid.outputDims() * n);
+  for (float& v : c) v = unit(random) - 0.5f;
+  auto loss = [&] {
+    std::vector<float> features(grid.outputDims() * n);
+    grid.forward(positions.data(), n, features.data());
+    double l = 0;
+    for (std::size_t k = 0; k < features.size(); ++k) l += double(c[k]) * features[k];
+    return l;
+  };
+  SparseGridGradient gradient = grid.makeGradient();
+  grid.backward(positions.data(), n, c.data(), gradient);
+  int checked = 0;
+  for (int level = 0; level < config.levels; ++level)
+    for (std::uint32_t entry : gradient.touched(level))
+      for (int f = 0; f < config.features_per_level; ++f) {
+        const std::size_t k = std::size_t(entry) * config.features_per_level + f;
+        const float saved = grid.parameters()[k];
+        grid.parameters()[k] = saved + 1e-2f;
+        const double plus = loss();
+        grid.parameters()[k] = saved - 1e-2f;
+        const double minus = loss();
+        grid.parameters()[k] = saved;
+        EXPECT_NEAR(gradient.values()[k], (plus - minus) / 2e-2, 1e-4) << "level " << level << " entry " << entry;
+        ++checked;
+      }
+  EXPECT_GT(checked, 100);
+  gradient.clear();
+  for (float v : gradient.values()) ASSERT_EQ(v, 0.0f);
+}
+
+TEST(GradientCheck, MlpWeightsAndInputs) {
+  Mlp mlp({5, 8, 2, 3}, 3);
+  std::mt19937 random(2);
+  std::normal_distribution<float> normal;
+  const int n = 9;
+  Eigen::MatrixXf input(5, n), c(3, n);
+  for (int i = 0; i < input.size(); ++i) input.data()[i] = normal(random);
+  for (int i = 0; i < c.size(); ++i) c.data()[i] = normal(random);
+  auto loss = [&](const Eigen::MatrixXf& x) {
+    Eigen::MatrixXf out;
+    mlp.forward(x, out, nullptr);
+    return double((out.array() * c.array()).sum());
+  };
+  Mlp::Cache cache;
+  Eigen::MatrixXf out, d_input;
+  mlp.forward(input, out, &cache);
+  std::vector<float> d_weights(mlp.parameterCount(), 0.0f);
+  mlp.backward(input, cache, c, d_weights, &d_input);
+  const float h = 1e-3f;
+  for (std::size_t k = 0; k < mlp.parameterCount(); ++k) {
+    const float saved = mlp.parameters()[k];
+    mlp.parameters()[k] = saved + h;
+    const double plus = loss(input);
+    mlp.parameters()[k] = saved - h;
+    const double minus = loss(input);
+    mlp.parameters()[k] = saved;
+    EXPECT_NEAR(d_weights[k], (plus - minus) / (2 * h), 2e-3) << "weight " << k;
+  }
+  for (int k = 0; k < input.size(); ++k) {
+    Eigen::MatrixXf shifted = input;
+    shifted.data()[k] += h;
+    const double plus = loss(shifted);
+    shifted.data()[k] -= 2 * h;
+    const double minus = loss(shifted);
+    EXPECT_NEAR(d_input.data()[k], (plus - minus) / (2 * h), 2e-3) << "input " << k;
+  }
+}
+
+TEST(GradientCheck, VolumeRenderingDensitiesAndColours) {
+  const int n = 6;
+  std::vector<float> sigma{0.1f, 0.5f, 2.0f, 0.3f, 1.5f, 0.05f}, delta{0.5f, 0.4f, 0.6f, 0.5f, 0.3f, 0.7f};
+  std::vector<float> t(n), rgb(3 * n);
+  float acc = 10.0f;
+  for (int i = 0; i < n; ++i) t[i] = acc += delta[i];
+  for (int i = 0; i < 3 * n; ++i) rgb[i] = 0.1f + 0.13f * i - 0.5f * (i > 8);
+  const Eigen::Vector3f background(0.2f, 0.4f, 0.9f), g_rgb(0.3f, -0.7f, 0.5f);
+  const float t_far = 20.0f, g_depth = 0.25f;
+  auto loss = [&] {
+    const RenderedRay r = renderRay(n, sigma.data(), rgb.data(), t.data(), delta.data(), background, t_far);
+    return double(g_rgb.dot(r.rgb) + g_depth * r.depth);
+  };
+  const RenderedRay rendered = renderRay(n, sigma.data(), rgb.data(), t.data(), delta.data(), background, t_far);
+  std::vector<float> d_sigma(n), d_rgb(3 * n);
+  const Eigen::Vector3f d_background = renderRayBackward(n, sigma.data(), rgb.data(), t.data(), delta.data(),
+                                                         rendered, g_rgb, g_depth, d_sigma.data(), d_rgb.data());
+  const float h = 1e-3f;
+  for (int i = 0; i < n; ++i) {
+    const float saved = sigma[i];
+    sigma[i] = saved + h;
+    const double plus = loss();
+    sigma[i] = saved - h;
+    const double minus = loss();
+    sigma[i] = saved;
+    EXPECT_NEAR(d_sigma[i], (plus - minus) / (2 * h), 1e-3) << "sigma " << i;
+  }
+  for (int i = 0; i < 3 * n; ++i) {
+    const float saved = rgb[i];
+    rgb[i] = saved + h;
+    const double plus = loss();
+    rgb[i] = saved - h;
+    const double minus = loss();
+    rgb[i] = saved;
+    EXPECT_NEAR(d_rgb[i], (plus - minus) / (2 * h), 1e-3) << "rgb " << i;
+  }
+  float transmittance = 1.0f;
+  for (int i = 0; i < n; ++i) transmittance *= std::exp(-sigma[i] * delta[i]);
+  EXPECT_TRUE(d_background.isApprox(transmittance * g_rgb, 1e-4f));
+}
+
+TEST(VolumeRendering, EarlyTerminationAndWeights) {
+  std::vector<float> sigma{0.0f, 100.0f, 1.0f, 1.0f}, delta{1.0f, 1.0f, 1.0f, 1.0f};
+  EXPECT_EQ(liveSampleCount(4, sigma.data(), delta.data()), 2u);
+  std::vector<float> weights(4);
+  const float remaining = renderingWeights(4, sigma.data(), delta.data(), weights.data());
+  EXPECT_FLOAT_EQ(weights[0], 0.0f);
+  EXPECT_NEAR(weights[1], 1.0f, 1e-6);
+  EXPECT_NEAR(remaining, 0.0f, 1e-6);
+}
+
+}  // namespace
+}  // namespace aerial_lift

@@ -1,0 +1,73 @@
+#include "aerial_lift/scene/scene.h"
+
+#include <gtest/gtest.h>
+
+#include "aerial_lift/core/error.h"
+#include "aerial_lift/core/json_file.h"
+#include "scene_builder.h"
+#include "test_support.h"
+
+namespace aerial_lift {
+namespace {
+
+TEST(Scene, OpensTheMiniSceneAndLoadsViewsOnDemand) {
+  testing::TempDir dir;
+  testing::writeMiniScene(dir.path());
+  const Scene scene = Scene::open(dir.path());
+  ASSERT_EQ(scene.views().size(), 3u);
+  EXPECT_EQ(scene.testViews().size(), 1u);  // every 8th, starting with the first
+  EXPECT_TRUE(scene.views()[0].test);
+  EXPECT_EQ(scene.inventory().depth_maps, 3);
+  EXPECT_EQ(scene.inventory().semantic_labels, 3);
+  EXPECT_EQ(scene.inventory().sam_png, 1);
+  EXPECT_EQ(scene.inventory().sam_json, 1);
+  EXPECT_EQ(scene.inventory().dense_points, 200u);
+
+  const View& view = scene.views()[1];
+  EXPECT_EQ(scene.loadImage(view).size(), cv::Size(testing::kMiniWidth, testing::kMiniHeight));
+  EXPECT_FLOAT_EQ(scene.loadDepth(view)(5, 5), 50.0f);
+  EXPECT_EQ(scene.loadSemantic(view)(5, 5), 1);
+  const SamMaskSet json_masks = scene.loadSamMasks(view);  // img_2 is the COCO-RLE view
+  ASSERT_EQ(json_masks.masks.size(), 3u);
+  EXPECT_EQ(json_masks.masks[0].area, 10 * 8 - 3 * 3);  // the building minus its nested rooftop mask
+  EXPECT_FLOAT_EQ(json_masks.masks[0].score, 0.9f);
+  EXPECT_TRUE(scene.loadSamMasks(scene.views()[2]).masks.empty());
+}
+
+TEST(Scene, ExposesPosesAndDepthInEnuMetres) {
+  testing::TempDir dir;
+  testing::writeMiniScene(dir.path());
+  // Model in half-metres, rotated 90 degrees about up and shifted: every stage must see metres.
+  writeJsonFile(dir / "geo.json",
+                {{"origin", {{"lat", 22.5431}, {"lon", 113.9366}, {"height", 0.0}}},
+                 {"model_to_enu",
+                  {{"scale", 0.5},
+                   {"rotation", {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}},
+                   {"translation", {100, 200, 5}}}}});
+  const Scene scene = Scene::open(dir.path());
+  const View& view = scene.views()[1];  // img_2: model centre (10, 0, 50)
+  EXPECT_TRUE(view.center.isApprox(Eigen::Vector3d(100, 205, 30), 1e-12)) << view.center.transpose();
+  // The model point (10, 0, 0) lies 50 model units = 25 m below the camera.
+  const Eigen::Vector3d ground = scene.georeference().modelToEnu({10, 0, 0});
+  EXPECT_NEAR(view.toCamera(ground).z(), 25.0, 1e-9);
+  EXPECT_FLOAT_EQ(scene.loadDepth(view)(0, 0), 25.0f);
+  auto dense = scene.openDensePoints();
+  PointChunk chunk;
+  ASSERT_TRUE(dense->read(10, chunk));
+  EXPECT_NEAR(chunk.positions[0].z(), 5.0, 1e-9);
+  EXPECT_NEAR(chunk.normals[0].z(), 1.0f, 1e-6);
+}
+
+TEST(Scene, SplitJsonOverridesTheDefault) {
+  testing::TempDir dir;
+  testing::writeMiniScene(dir.path());
+  writeJsonFile(dir / "split.json", {{"train", {"img_1.png"}}, {"test", {"img_2.png", "img_3.png"}}});
+  const Scene scene = Scene::open(dir.path());
+  EXPECT_EQ(scene.testViews().size(), 2u);
+  EXPECT_FALSE(scene.views()[0].test);
+  writeJsonFile(dir / "split.json", {{"train", {"img_9.png"}}, {"test", nlohmann::json::array()}});
+  EXPECT_THROW(Scene::open(dir.path()), Error);
+}
+
+}  // namespace
+}  // namespace aerial_lift
