@@ -74,6 +74,8 @@ struct Defect {
   std::function<void(const fs::path&)> inject;
 };
 
+void PrintTo(const Defect& defect, std::ostream* out) { *out << defect.name; }
+
 class InfoDefect : public ::testing::TestWithParam<Defect> {};
 
 TEST_P(InfoDefect, OneLineNamingTheFileAndNonZeroExit) {
