@@ -2,6 +2,8 @@
 // options, runs the chosen command and maps failures to exit codes: 0 success, 1 an error in the
 // input or the work (one line on stderr), 2 a usage error (with the usage message).
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -49,6 +51,10 @@ std::vector<std::pair<std::string, CommandSetup>>& registeredCommands() {
 
 int main(int argc, char** argv) {
   using namespace aerial_lift;
+  // Training allocates and frees tens of megabytes every iteration; keeping freed memory in the heap
+  // (rather than returning it to the kernel and faulting it back in) saves several percent of time.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   cli::GlobalOptions globals;
   CLI::App app{"aerial_lift " AERIAL_LIFT_VERSION
                ": multi-view aerial photogrammetry of a city -> semantic and building-instance "

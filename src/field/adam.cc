@@ -31,11 +31,12 @@ void Adam::step(std::vector<float>& parameters, const SparseGridGradient& gradie
   const int features = gradient.features();
   const auto& values = gradient.values();
   tbb::parallel_for(0, gradient.levels(), [&](int level) {
-    for (std::uint32_t entry : gradient.touched(level))
+    gradient.forEachTouched(level, [&](std::uint32_t entry) {
       for (int f = 0; f < features; ++f) {
         const std::size_t k = std::size_t(entry) * features + f;
         update(&parameters[k], values[k], k, step_size);
       }
+    });
   });
 }
 

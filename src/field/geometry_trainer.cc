@@ -80,12 +80,12 @@ GeometryTrainingConfig GeometryTrainingConfig::fromJson(const nlohmann::json& js
 }
 
 GeometryTrainer::GeometryTrainer(const TrainingPixels& pixels, const SceneBox& box, RadianceField& field,
-                                 const GeometryTrainingConfig& config, std::uint64_t seed)
+                                 OccupancyGrid& occupancy, const GeometryTrainingConfig& config, std::uint64_t seed)
     : pixels_(pixels),
       box_(box),
       field_(field),
       config_(config),
-      occupancy_(config.occupancy, box.extent(), config.marching.min_step),
+      occupancy_(occupancy),
       grid_adam_({}, field.grid().parameterCount()),
       density_adam_({}, field.densityNetwork().parameterCount()),
       colour_adam_({}, field.colourNetwork().parameterCount()),
@@ -161,16 +161,27 @@ StepStatistics GeometryTrainer::step() {
   stats.live_samples = live.size();
   Eigen::MatrixXf encoded, features;
   Mlp::Cache density_cache;
-  density_cache.hidden.resize(1);
-  gatherColumns(all.encoded, live, encoded);
-  gatherColumns(all.features, live, features);
-  gatherColumns(all_cache.hidden[0], live, density_cache.hidden[0]);
   std::vector<float> positions, directions, t, delta, sigma;
-  gatherRows(samples.positions, 3, live, positions);
-  gatherRows(samples.directions, 3, live, directions);
-  gatherRows(samples.t, 1, live, t);
-  gatherRows(samples.delta, 1, live, delta);
-  gatherRows(all.sigma, 1, live, sigma);
+  if (live.size() == samples.size()) {  // nothing terminated early: keep everything as it is
+    encoded.swap(all.encoded);
+    features.swap(all.features);
+    density_cache.hidden.swap(all_cache.hidden);
+    positions.swap(samples.positions);
+    directions.swap(samples.directions);
+    t.swap(samples.t);
+    delta.swap(samples.delta);
+    sigma.swap(all.sigma);
+  } else {
+    density_cache.hidden.resize(1);
+    gatherColumns(all.encoded, live, encoded);
+    gatherColumns(all.features, live, features);
+    gatherColumns(all_cache.hidden[0], live, density_cache.hidden[0]);
+    gatherRows(samples.positions, 3, live, positions);
+    gatherRows(samples.directions, 3, live, directions);
+    gatherRows(samples.t, 1, live, t);
+    gatherRows(samples.delta, 1, live, delta);
+    gatherRows(all.sigma, 1, live, sigma);
+  }
 
   Eigen::MatrixXf colour_input, rgb;
   Mlp::Cache colour_cache;

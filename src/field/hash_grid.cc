@@ -13,41 +13,31 @@
 
 namespace aerial_lift {
 
-void SparseGridGradient::resize(std::size_t parameters, int levels,
-                                const std::vector<std::size_t>& level_offsets, int features) {
+void SparseGridGradient::resize(std::size_t parameters, const std::vector<std::size_t>& level_offsets,
+                                int features) {
   values_.assign(parameters, 0.0f);
   features_ = features;
-  level_offsets_ = level_offsets;
-  touched_.assign(levels, {});
+  const int levels = static_cast<int>(level_offsets.size()) - 1;
+  level_offsets_.assign(level_offsets.begin(), level_offsets.end());
   seen_.assign(levels, {});
-  for (int l = 0; l < levels; ++l) {
-    const std::size_t entries = (level_offsets[l + 1] - level_offsets[l]);
-    seen_[l].assign((entries + 63) / 64, 0);
-  }
+  for (int l = 0; l < levels; ++l) seen_[l].assign((level_offsets[l + 1] - level_offsets[l] + 63) / 64, 0);
 }
 
-void SparseGridGradient::add(int level, std::uint32_t entry, const float* g) {
-  const std::uint32_t local = entry - static_cast<std::uint32_t>(level_offsets_[level]);
-  std::uint64_t& word = seen_[level][local >> 6];
-  const std::uint64_t bit = std::uint64_t{1} << (local & 63);
-  if (!(word & bit)) {
-    word |= bit;
-    touched_[level].push_back(entry);
-  }
-  float* v = values_.data() + std::size_t(entry) * features_;
-  for (int f = 0; f < features_; ++f) v[f] += g[f];
+std::size_t SparseGridGradient::touchedCount() const {
+  std::size_t count = 0;
+  for (const auto& words : seen_)
+    for (std::uint64_t w : words) count += __builtin_popcountll(w);
+  return count;
 }
 
 void SparseGridGradient::clear() {
-  for (int l = 0; l < levels(); ++l) {
-    for (std::uint32_t entry : touched_[l]) {
+  tbb::parallel_for(0, levels(), [&](int level) {
+    forEachTouched(level, [&](std::uint32_t entry) {
       float* v = values_.data() + std::size_t(entry) * features_;
       for (int f = 0; f < features_; ++f) v[f] = 0.0f;
-      const std::uint32_t local = entry - static_cast<std::uint32_t>(level_offsets_[l]);
-      seen_[l][local >> 6] = 0;
-    }
-    touched_[l].clear();
-  }
+    });
+    std::fill(seen_[level].begin(), seen_[level].end(), 0);
+  });
 }
 
 HashGridEncoding::HashGridEncoding(const HashGridConfig& config, const Eigen::Vector3d& box_extent,
@@ -90,7 +80,7 @@ SparseGridGradient HashGridEncoding::makeGradient() const {
   for (const Level& l : levels_) offsets.push_back(l.offset);
   offsets.push_back(levels_.back().offset + levels_.back().size);
   SparseGridGradient gradient;
-  gradient.resize(parameters_.size(), config_.levels, offsets, config_.features_per_level);
+  gradient.resize(parameters_.size(), offsets, config_.features_per_level);
   return gradient;
 }
 
@@ -103,17 +93,26 @@ inline void HashGridEncoding::corners(const Level& level, const float* position,
     cell[a] = i;
     frac[a] = x - i;
   }
-  const std::uint32_t sx = level.resolution[0] + 1, sy = level.resolution[1] + 1;
+  // Per-axis terms of the index for the lower and upper corner, combined 8 ways below.
+  std::uint32_t ix[2], iy[2], iz[2];
+  if (level.hashed) {
+    ix[0] = cell[0], ix[1] = cell[0] + 1;
+    iy[0] = cell[1] * 2654435761u, iy[1] = (cell[1] + 1) * 2654435761u;
+    iz[0] = cell[2] * 805459861u, iz[1] = (cell[2] + 1) * 805459861u;
+  } else {
+    const std::uint32_t sx = level.resolution[0] + 1, sxy = sx * (level.resolution[1] + 1);
+    ix[0] = cell[0], ix[1] = cell[0] + 1;
+    iy[0] = cell[1] * sx, iy[1] = (cell[1] + 1) * sx;
+    iz[0] = cell[2] * sxy, iz[1] = (cell[2] + 1) * sxy;
+  }
+  const float wx[2] = {1 - frac[0], frac[0]}, wy[2] = {1 - frac[1], frac[1]}, wz[2] = {1 - frac[2], frac[2]};
+  const std::uint32_t offset = static_cast<std::uint32_t>(level.offset), mask = level.size - 1;
   for (int c = 0; c < 8; ++c) {
-    const std::uint32_t x = cell[0] + (c & 1), y = cell[1] + ((c >> 1) & 1), z = cell[2] + ((c >> 2) & 1);
-    std::uint32_t index;
-    if (level.hashed)
-      index = (x * 1u ^ y * 2654435761u ^ z * 805459861u) & (level.size - 1);
-    else
-      index = x + sx * (y + sy * z);
-    out.entry[c] = static_cast<std::uint32_t>(level.offset) + index;
-    out.weight[c] = ((c & 1) ? frac[0] : 1 - frac[0]) * (((c >> 1) & 1) ? frac[1] : 1 - frac[1]) *
-                    (((c >> 2) & 1) ? frac[2] : 1 - frac[2]);
+    const int bx = c & 1, by = (c >> 1) & 1, bz = (c >> 2) & 1;
+    const std::uint32_t index =
+        level.hashed ? ((ix[bx] ^ iy[by] ^ iz[bz]) & mask) : (ix[bx] + iy[by] + iz[bz]);
+    out.entry[c] = offset + index;
+    out.weight[c] = wx[bx] * wy[by] * wz[bz];
   }
 }
 

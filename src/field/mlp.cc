@@ -51,9 +51,12 @@ void Mlp::forward(const Eigen::MatrixXf& input, Eigen::MatrixXf& output, Cache* 
     for (auto& h : cache->hidden) h.resize(config_.hidden, n);
   }
   forEachBlock(n, [&](Eigen::Index begin, Eigen::Index count) {
-    Eigen::MatrixXf current = input.middleCols(begin, count), next;
+    Eigen::MatrixXf current, next;
     for (int layer = 0; layer < layerCount(); ++layer) {
-      next.noalias() = weights(layer) * current;
+      if (layer == 0)
+        next.noalias() = weights(layer) * input.middleCols(begin, count);
+      else
+        next.noalias() = weights(layer) * current;
       if (layer == layerCount() - 1) break;
       next = next.cwiseMax(0.0f);
       if (cache) cache->hidden[layer].middleCols(begin, count) = next;

@@ -4,6 +4,7 @@
 
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/image_io.h"
+#include "aerial_lift/scene/camera_set.h"
 #include "aerial_lift/pointcloud/ply_reader.h"
 #include "aerial_lift/scene/colmap_model_io.h"
 #include "aerial_lift/scene/depth_map.h"
@@ -91,9 +92,7 @@ Scene Scene::open(const fs::path& root, const SceneOpenOptions& options) {
     view.stem = fs::path(image->name).replace_extension("").string();
     view.camera = &scene.model_->cameras.at(image->camera_id);
     view.test = scene.split_.isTest(image->name);
-    // x_cam = R x_model + t and x_model = (R_s^T (x_enu - t_s)) / s.
-    view.rotation = image->rotationMatrix() * similarity.rotation.transpose();
-    view.center = similarity.apply(image->center());
+    setViewPose(view, image->rotationMatrix(), image->translation, similarity);
     scene.views_.push_back(view);
   }
   scene.findViewFiles(options);

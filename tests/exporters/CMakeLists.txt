@@ -1,1 +1,3 @@
-# (module not written yet)
+aerial_lift_test(exporters_tests
+  SOURCES las_writer_test.cc
+  DEPENDS aerial_lift_exporters)

@@ -39,8 +39,11 @@ TEST(GradientCheck, HashGridParameters) {
   SparseGridGradient gradient = grid.makeGradient();
   grid.backward(positions.data(), n, c.data(), gradient);
   int checked = 0;
+  std::vector<std::pair<int, std::uint32_t>> touched;
   for (int level = 0; level < config.levels; ++level)
-    for (std::uint32_t entry : gradient.touched(level))
+    gradient.forEachTouched(level, [&](std::uint32_t entry) { touched.emplace_back(level, entry); });
+  EXPECT_EQ(touched.size(), gradient.touchedCount());
+  for (const auto& [level, entry] : touched)
       for (int f = 0; f < config.features_per_level; ++f) {
         const std::size_t k = std::size_t(entry) * config.features_per_level + f;
         const float saved = grid.parameters()[k];

@@ -1,4 +1,4 @@
 aerial_lift_test(scene_tests
-  SOURCES camera_test.cc colmap_model_test.cc depth_map_test.cc ply_io_test.cc sam_masks_test.cc
+  SOURCES camera_test.cc colmap_model_test.cc depth_map_test.cc sam_masks_test.cc
           scene_test.cc
   DEPENDS aerial_lift_scene)

@@ -1,6 +1,6 @@
-add_library(aerial_lift_testing STATIC scene_builder.cc test_support.cc)
+add_library(aerial_lift_testing STATIC las_js_check.cc scene_builder.cc test_support.cc)
 target_include_directories(aerial_lift_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aerial_lift_testing PUBLIC aerial_lift_core aerial_lift_scene GTest::gtest)
+target_link_libraries(aerial_lift_testing PUBLIC aerial_lift_core aerial_lift_scene aerial_lift_pointcloud GTest::gtest)
 aerial_lift_target_defaults(aerial_lift_testing)
 
 # Writes the mini scene (tests/support/scene_builder.h) into a folder: samples/mini_scene was made with it.

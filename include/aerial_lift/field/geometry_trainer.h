@@ -45,13 +45,13 @@ struct StepStatistics {
 
 class GeometryTrainer {
  public:
-  GeometryTrainer(const TrainingPixels& pixels, const SceneBox& box, RadianceField& field,
+  // Trains `field` and maintains `occupancy` (built for this config: makeOccupancyGrid), which it
+  // seeds from the MVS depth of the pixels when the depth prior is on.
+  GeometryTrainer(const TrainingPixels& pixels, const SceneBox& box, RadianceField& field, OccupancyGrid& occupancy,
                   const GeometryTrainingConfig& config, std::uint64_t seed);
 
   StepStatistics step();
   int iteration() const { return iteration_; }
-  const OccupancyGrid& occupancy() const { return occupancy_; }
-  OccupancyGrid& occupancy() { return occupancy_; }
 
   // Trainer state (field parameters, optimiser moments, occupancy, iteration) to and from a checkpoint.
   void save(Checkpoint& checkpoint) const;
@@ -65,7 +65,7 @@ class GeometryTrainer {
   SceneBox box_;
   RadianceField& field_;
   GeometryTrainingConfig config_;
-  OccupancyGrid occupancy_;
+  OccupancyGrid& occupancy_;
   Adam grid_adam_, density_adam_, colour_adam_, background_adam_;
   SparseGridGradient grid_gradient_;
   std::vector<float> density_gradient_, colour_gradient_, background_gradient_;

@@ -24,28 +24,39 @@ struct HashGridConfig {
   int finest_resolution = 2048;  // along the longest axis of the box
 };
 
-// Gradient of the grid's parameters, kept sparse: only the entries a batch touched are listed,
-// so the optimiser and the reset cost what the batch cost, not the table size.
+// Gradient of the grid's parameters, kept sparse: a bitmap per level marks the entries a batch
+// touched, so the optimiser and the reset cost what the batch cost, not the table size, and visit
+// the touched entries in memory order.
 class SparseGridGradient {
  public:
-  void resize(std::size_t parameters, int levels, const std::vector<std::size_t>& level_offsets,
-              int features);
+  void resize(std::size_t parameters, const std::vector<std::size_t>& level_offsets, int features);
   std::vector<float>& values() { return values_; }
   const std::vector<float>& values() const { return values_; }
-  // Entry indices (in units of features, relative to the whole table) touched since clear().
-  const std::vector<std::uint32_t>& touched(int level) const { return touched_[level]; }
-  int levels() const { return static_cast<int>(touched_.size()); }
+  int levels() const { return static_cast<int>(seen_.size()); }
   int features() const { return features_; }
-  // Adds `g` (features_ values) to entry `entry` of `level`; only one thread per level.
-  void add(int level, std::uint32_t entry, const float* g);
+  // Adds `g` (features() values) to entry `entry` of `level`; one thread per level at a time.
+  void add(int level, std::uint32_t entry, const float* g) {
+    const std::uint32_t local = entry - level_offsets_[level];
+    seen_[level][local >> 6] |= std::uint64_t{1} << (local & 63);
+    float* v = values_.data() + std::size_t(entry) * features_;
+    for (int f = 0; f < features_; ++f) v[f] += g[f];
+  }
+  // Calls visit(entry) for every touched entry of `level`, in increasing order.
+  template <typename Visit>
+  void forEachTouched(int level, const Visit& visit) const {
+    const auto& words = seen_[level];
+    for (std::size_t w = 0; w < words.size(); ++w)
+      for (std::uint64_t bits = words[w]; bits; bits &= bits - 1)
+        visit(level_offsets_[level] + static_cast<std::uint32_t>(w * 64 + __builtin_ctzll(bits)));
+  }
+  std::size_t touchedCount() const;
   // Zeroes the touched entries and forgets them.
   void clear();
 
  private:
   std::vector<float> values_;
-  std::vector<std::vector<std::uint32_t>> touched_;
   std::vector<std::vector<std::uint64_t>> seen_;  // bitmap per level
-  std::vector<std::size_t> level_offsets_;
+  std::vector<std::uint32_t> level_offsets_;
   int features_ = 2;
 };
 

@@ -1,0 +1,122 @@
+#include "aerial_lift/bench/train_benchmark.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "aerial_lift/core/progress.h"
+#include "aerial_lift/field/field_renderer.h"
+#include "aerial_lift/field/geometry_trainer.h"
+#include "aerial_lift/scene/scene.h"
+
+namespace aerial_lift {
+namespace {
+
+double peakRssMegabytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+// Test-view pixels (every second row and column) with their true colours.
+struct TestPixels {
+  std::vector<Ray> rays;
+  std::vector<Eigen::Vector3f> colours;
+};
+
+TestPixels testPixels(const Scene& scene, const SceneBox& box) {
+  TestPixels out;
+  CameraRayCache cache;
+  for (const View* view : scene.testViews()) {
+    const cv::Mat3b image = scene.loadImage(*view);
+    const CameraRays& rays = cache.get(*view->camera);
+    for (int r = 0; r < view->height(); r += 2)
+      for (int c = 0; c < view->width(); c += 2) {
+        out.rays.push_back(pixelRay(*view, rays, r * view->width() + c, box));
+        const cv::Vec3b& v = image(r, c);
+        out.colours.emplace_back(v[0] / 255.0f, v[1] / 255.0f, v[2] / 255.0f);
+      }
+  }
+  return out;
+}
+
+double testPsnr(const TrainedFields& fields, const TestPixels& pixels) {
+  RayOutputs out;
+  FieldRenderer(fields).renderRays(pixels.rays, out);
+  double error = 0;
+  for (std::size_t k = 0; k < pixels.rays.size(); ++k)
+    error += (out.rgb[k].cwiseMax(0.0f).cwiseMin(1.0f) - pixels.colours[k]).squaredNorm() / 3.0;
+  return -10.0 * std::log10(std::max(1e-12, error / pixels.rays.size()));
+}
+
+}  // namespace
+
+nlohmann::json runTrainBenchmark(const TrainBenchmarkOptions& options) {
+  const Scene scene = Scene::open(options.scene);
+  const SceneBox box = SceneBox::fromScene(scene);
+  RadianceFieldConfig field_config;  // the reference configuration of DESIGN.md §7
+  GeometryTrainingConfig config;
+  config.iterations = options.iterations;
+  config.depth_prior = options.depth_prior;
+  TrainingPixelsOptions pixel_options;
+  pixel_options.depth = options.depth_prior;
+  const TrainingPixels pixels(scene, scene.trainViews(), pixel_options);
+  TrainedFields fields;
+  fields.box = box;
+  fields.marching = config.marching;
+  fields.radiance = std::make_unique<RadianceField>(field_config, box, 1);
+  fields.occupancy = std::make_unique<OccupancyGrid>(config.occupancy, box.extent(), config.marching.min_step);
+  GeometryTrainer trainer(pixels, box, *fields.radiance, *fields.occupancy, config, 1);
+  const TestPixels test = testPixels(scene, box);
+
+  double train_seconds = 0, compute_seconds = 0, march_seconds = 0, forward_seconds = 0, backward_seconds = 0,
+         optimiser_seconds = 0;
+  std::uint64_t samples = 0, live_samples = 0, rays = 0;
+  double time_to_target = -1;
+  nlohmann::json curve = nlohmann::json::array();
+  Progress progress("bench train", options.iterations, "it");
+  while (trainer.iteration() < options.iterations && train_seconds < options.seconds) {
+    const auto start = std::chrono::steady_clock::now();
+    const StepStatistics s = trainer.step();
+    train_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    compute_seconds += s.forward_seconds + s.backward_seconds + s.optimiser_seconds;
+    march_seconds += s.march_seconds;
+    forward_seconds += s.forward_seconds;
+    backward_seconds += s.backward_seconds;
+    optimiser_seconds += s.optimiser_seconds;
+    samples += s.samples;
+    live_samples += s.live_samples;
+    rays += s.rays;
+    progress.advance();
+    if (trainer.iteration() % options.evaluate_every == 0 || trainer.iteration() == options.iterations) {
+      const double psnr = testPsnr(fields, test);
+      curve.push_back({{"iteration", trainer.iteration()}, {"train_seconds", train_seconds}, {"test_psnr", psnr}});
+      progress.setNote("test psnr " + std::to_string(psnr));
+      if (psnr >= options.target_psnr && time_to_target < 0) time_to_target = train_seconds;
+    }
+  }
+  const int iterations = trainer.iteration();
+  return {{"scene", options.scene.string()},
+          {"train_views", scene.trainViews().size()},
+          {"test_pixels", test.rays.size()},
+          {"iterations", iterations},
+          {"train_seconds", train_seconds},
+          {"seconds_per_iteration", train_seconds / std::max(1, iterations)},
+          {"samples_per_second", samples / std::max(1e-9, compute_seconds)},
+          {"live_samples_per_second", live_samples / std::max(1e-9, compute_seconds)},
+          {"rays_per_second", rays / std::max(1e-9, train_seconds)},
+          {"mean_samples_per_ray", double(samples) / std::max<std::uint64_t>(1, rays)},
+          {"mean_live_samples_per_ray", double(live_samples) / std::max<std::uint64_t>(1, rays)},
+          {"seconds_march", march_seconds},
+          {"seconds_forward", forward_seconds},
+          {"seconds_backward", backward_seconds},
+          {"seconds_optimiser", optimiser_seconds},
+          {"peak_rss_mb", peakRssMegabytes()},
+          {"target_psnr", options.target_psnr},
+          {"seconds_to_target_psnr", time_to_target},
+          {"final_test_psnr", curve.empty() ? 0.0 : curve.back()["test_psnr"].get<double>()},
+          {"curve", curve}};
+}
+
+}  // namespace aerial_lift

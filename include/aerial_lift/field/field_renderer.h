@@ -1,0 +1,49 @@
+#pragma once
+// Renders trained fields along rays and into whole views: RGB, expected depth, opacity, the
+// semantic argmax with its confidence (max softmax), and the building id from the instance field
+// (for pixels the semantic field calls building). Views can be the scene's or any camera (the far
+// views of label fusion).
+
+#include <mutex>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "aerial_lift/field/trained_fields.h"
+#include "aerial_lift/field/training_pixels.h"
+
+namespace aerial_lift {
+
+struct View;
+
+struct RayOutputs {
+  std::vector<Eigen::Vector3f> rgb;
+  std::vector<float> t;          // expected distance along the ray (normalised by opacity)
+  std::vector<float> opacity;
+  std::vector<std::uint8_t> label;
+  std::vector<float> confidence;
+  std::vector<std::uint32_t> instance;
+};
+
+struct RenderedView {
+  cv::Mat3b rgb;
+  cv::Mat1f depth;       // camera-frame z in metres; 0 where the ray hit nothing (opacity < 0.5)
+  cv::Mat1f opacity;
+  cv::Mat1b semantic;    // empty without a semantic field
+  cv::Mat1b confidence;  // max softmax * 255
+  cv::Mat1w instance;    // building ids; empty without an instance field
+};
+
+class FieldRenderer {
+ public:
+  explicit FieldRenderer(const TrainedFields& fields);
+
+  void renderRays(const std::vector<Ray>& rays, RayOutputs& out) const;
+  RenderedView render(const View& view) const;
+
+ private:
+  const TrainedFields& fields_;
+  mutable std::mutex cache_mutex_;
+  mutable CameraRayCache ray_cache_;
+};
+
+}  // namespace aerial_lift

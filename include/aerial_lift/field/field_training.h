@@ -1,0 +1,35 @@
+#pragma once
+// The training stages as the `train` command runs them: geometry, then semantic, then instance,
+// each resumable. A stage that is done is never repeated; a stage that was interrupted (even by
+// kill -9) continues from its last checkpoint, written atomically every few hundred iterations
+// and at the end of the stage.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "aerial_lift/field/instance_trainer.h"
+
+namespace aerial_lift {
+
+class Scene;
+class Run;
+
+struct TrainOptions {
+  int iterations = 0;               // 0: the stage's configured count
+  double time_budget_seconds = 0;   // 0: none; otherwise the stage ends (done) when it is spent
+  int checkpoint_interval = 500;
+  bool depth_prior = true;
+  std::string semantic_labels = "raw";  // raw | fused | gt
+  std::string instance_labels = "sam";  // sam | grouped | gt
+  InstanceMethod instance_method = InstanceMethod::Contrastive;
+  int cluster_min_size = 30;        // HDBSCAN min_cluster_size for the contrastive embeddings
+  // Optional overrides in the tiny-cuda-nn style: {"geometry": {"field": {...}, "training": {...}},
+  // "semantic": {...}, "instance": {...}}.
+  nlohmann::json config = nlohmann::json::object();
+};
+
+void trainGeometry(const Scene& scene, Run& run, const TrainOptions& options);
+void trainSemantic(const Scene& scene, Run& run, const TrainOptions& options);
+void trainInstance(const Scene& scene, Run& run, const TrainOptions& options);
+
+}  // namespace aerial_lift

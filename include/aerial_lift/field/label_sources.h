@@ -1,0 +1,27 @@
+#pragma once
+// Which 2-D labels a stage trains on. Semantic: "raw" (the scene's labels/semantic), "fused"
+// (RUN/labels/fused, from label fusion) or "gt" (a synthetic scene's gt/semantic). Instance:
+// "sam" (the scene's SAM masks, ids local to each view), "grouped" (RUN/labels/groups, ids
+// consistent across views, from instance grouping) or "gt" (gt/instance); instance supervision
+// is restricted to the pixels the semantic labels call building.
+
+#include <functional>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "aerial_lift/field/instance_trainer.h"
+
+namespace aerial_lift {
+
+class Scene;
+class Run;
+struct View;
+
+using SemanticSource = std::function<cv::Mat1b(const View&)>;
+
+SemanticSource semanticSource(const Scene& scene, const Run& run, const std::string& kind);
+InstanceLabels instanceLabels(const Scene& scene, const Run& run, const std::string& kind,
+                              const SemanticSource& semantic, const std::vector<const View*>& views);
+
+}  // namespace aerial_lift

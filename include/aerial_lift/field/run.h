@@ -1,0 +1,48 @@
+#pragma once
+// A run folder: everything one scene's training and label processing produce. run.json records the
+// scene, the field box and seed, and per stage (geometry, semantic, instance) its configuration,
+// its status and figures; checkpoints/<stage>.ckpt hold the trained state. run.json is rewritten
+// atomically after every change, so a killed process leaves a consistent run to resume.
+//
+//   RUN/run.json
+//   RUN/checkpoints/{geometry,semantic,instance}.ckpt
+//   RUN/labels/fused/<stem>.png, RUN/labels/groups/<stem>.png   (label fusion and grouping)
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "aerial_lift/field/scene_box.h"
+
+namespace aerial_lift {
+
+class Scene;
+
+class Run {
+ public:
+  // Opens RUN, or creates it for `scene` (computing the field box) when it does not exist yet.
+  static Run openOrCreate(const std::filesystem::path& folder, const Scene& scene, std::uint64_t seed);
+  // Opens an existing run; Error when RUN/run.json is missing or malformed.
+  static Run open(const std::filesystem::path& folder);
+
+  const std::filesystem::path& folder() const { return folder_; }
+  std::filesystem::path sceneFolder() const;
+  const SceneBox& box() const { return box_; }
+  std::uint64_t seed() const { return json_.value("seed", std::uint64_t{1}); }
+
+  // The record of a stage ("geometry", "semantic", "instance"); created empty on first use.
+  nlohmann::json& stage(const std::string& name);
+  const nlohmann::json* findStage(const std::string& name) const;
+  bool stageDone(const std::string& name) const;
+  std::filesystem::path checkpointPath(const std::string& stage) const;
+  std::filesystem::path labelsFolder(const std::string& kind) const { return folder_ / "labels" / kind; }
+
+  void save() const;
+
+ private:
+  std::filesystem::path folder_;
+  nlohmann::json json_;
+  SceneBox box_;
+};
+
+}  // namespace aerial_lift

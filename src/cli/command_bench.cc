@@ -1,0 +1,57 @@
+// aerial_lift bench <what>: benchmarks that print their figures (they are not tests).
+
+#include <iostream>
+#include <memory>
+
+#include "aerial_lift/bench/train_benchmark.h"
+#include "command.h"
+
+namespace aerial_lift::cli {
+namespace {
+
+void printTrainBenchmark(const nlohmann::json& r) {
+  std::printf("train benchmark (reference configuration, %s)\n", r["scene"].get<std::string>().c_str());
+  std::printf("  iterations              %d in %.1f s (%.3f s/iteration)\n", r["iterations"].get<int>(),
+              r["train_seconds"].get<double>(), r["seconds_per_iteration"].get<double>());
+  std::printf("  samples/s               %.0f (forward + backward + optimiser)\n", r["samples_per_second"].get<double>());
+  std::printf("  rays/s                  %.0f\n", r["rays_per_second"].get<double>());
+  std::printf("  samples per ray         %.1f marched, %.1f before termination\n", r["mean_samples_per_ray"].get<double>(),
+              r["mean_live_samples_per_ray"].get<double>());
+  std::printf("  time split              march %.1f s, forward %.1f s, backward %.1f s, optimiser %.1f s\n",
+              r["seconds_march"].get<double>(), r["seconds_forward"].get<double>(), r["seconds_backward"].get<double>(),
+              r["seconds_optimiser"].get<double>());
+  std::printf("  peak RSS                %.0f MB\n", r["peak_rss_mb"].get<double>());
+  const double to_target = r["seconds_to_target_psnr"].get<double>();
+  if (to_target >= 0)
+    std::printf("  time to %.0f dB (test)    %.1f s\n", r["target_psnr"].get<double>(), to_target);
+  else
+    std::printf("  time to %.0f dB (test)    not reached\n", r["target_psnr"].get<double>());
+  std::printf("  final test PSNR         %.2f dB\n", r["final_test_psnr"].get<double>());
+}
+
+void setupBench(CLI::App& app, const GlobalOptions&) {
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks (print figures)");
+  bench->require_subcommand(1);
+  auto train = std::make_shared<TrainBenchmarkOptions>();
+  auto json = std::make_shared<bool>(false);
+  CLI::App* command = bench->add_subcommand("train", "Radiance-field training speed and time to 25 dB");
+  command->add_option("--scene", train->scene, "Scene folder (e.g. aerial_lift synth --preset small)")->required();
+  command->add_option("--iters", train->iterations, "Iterations at most");
+  command->add_option("--seconds", train->seconds, "Training seconds at most");
+  command->add_option("--eval-every", train->evaluate_every, "Iterations between test-PSNR measurements");
+  command->add_flag("!--no-depth-prior", train->depth_prior, "Without the MVS depth prior");
+  command->add_flag("--json", *json, "Print JSON");
+  command->callback([train, json] {
+    const nlohmann::json result = runTrainBenchmark(*train);
+    if (*json)
+      std::cout << result.dump(2) << "\n";
+    else
+      printTrainBenchmark(result);
+  });
+}
+
+}  // namespace
+
+AERIAL_LIFT_COMMAND(bench, setupBench);
+
+}  // namespace aerial_lift::cli
