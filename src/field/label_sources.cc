@@ -45,16 +45,16 @@ InstanceLabels instanceLabels(const Scene& scene, const Run& run, const std::str
                               const SemanticSource& semantic, const std::vector<const View*>& views) {
   InstanceLabels labels;
   labels.views = views;
-  labels.consistent_across_views = kind != "sam";
-  if (kind != "sam" && kind != "grouped" && kind != "gt")
-    throw Error("unknown instance labels \"" + kind + "\" (use sam, grouped or gt)");
+  labels.consistent_across_views = kind == "gt";
+  const fs::path folder = kind == "gt" ? scene.root() / "gt" / "instance" : run.labelsFolder(kind);
+  if (kind != "sam" && !fs::is_directory(folder))
+    throw fileError(folder, "not found (instance labels are sam, gt, or the output of aerial_lift group)");
   const int building = scene.classes().building();
   for (const View* view : views) {
     cv::Mat1i ids;
     if (kind == "sam") {
       scene.loadSamMasks(*view).toIdMap().convertTo(ids, CV_32S);
     } else {
-      const fs::path folder = kind == "gt" ? scene.root() / "gt" / "instance" : run.labelsFolder("groups");
       readSized(folder / (view->stem + ".png"), *view, CV_16U).convertTo(ids, CV_32S);
     }
     if (kind != "gt") {

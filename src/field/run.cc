@@ -18,6 +18,7 @@ Run Run::openOrCreate(const fs::path& folder, const Scene& scene, std::uint64_t 
   }
   std::error_code ec;
   fs::create_directories(folder / "checkpoints", ec);
+  fs::create_directories(folder / "labels", ec);
   if (ec) throw fileError(folder, "cannot be created: " + ec.message());
   Run run;
   run.folder_ = folder;

@@ -5,6 +5,7 @@
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/image_io.h"
 #include "aerial_lift/scene/camera_set.h"
+#include "aerial_lift/pointcloud/las_reader.h"
 #include "aerial_lift/pointcloud/ply_reader.h"
 #include "aerial_lift/scene/colmap_model_io.h"
 #include "aerial_lift/scene/depth_map.h"
@@ -59,8 +60,9 @@ class EnuPointSource : public PointSource {
   Similarity3 transform_;
 };
 
-std::unique_ptr<PointSource> openPointFile(const fs::path& path) {
+std::unique_ptr<PointSource> openModelFrameCloud(const fs::path& path) {
   if (path.extension() == ".ply") return std::make_unique<PlyReader>(path);
+  if (path.extension() == ".las") return std::make_unique<LasReader>(path);
   throw fileError(path, "unsupported point cloud format (expected .ply or .las)");
 }
 
@@ -135,7 +137,7 @@ void Scene::findViewFiles(const SceneOpenOptions& options) {
     inventory_.notes.push_back(std::to_string(without_depth) + " of " + std::to_string(views_.size()) +
                                " views have no MVS depth map");
   inventory_.dense_path = firstExisting({root_ / "dense.ply", root_ / "dense.las"});
-  if (!inventory_.dense_path.empty()) inventory_.dense_points = openPointFile(inventory_.dense_path)->count();
+  if (!inventory_.dense_path.empty()) inventory_.dense_points = openModelFrameCloud(inventory_.dense_path)->count();
 }
 
 std::vector<const View*> Scene::trainViews() const {
@@ -163,8 +165,11 @@ double Scene::metresPerModelUnit() const { return georeference_->modelToEnuTrans
 std::unique_ptr<PointSource> Scene::openDensePoints() const {
   if (inventory_.dense_path.empty())
     throw fileError(root_, "the scene has no dense point cloud (dense.ply or dense.las)");
-  return std::make_unique<EnuPointSource>(openPointFile(inventory_.dense_path),
-                                          georeference_->modelToEnuTransform());
+  return openPointFile(inventory_.dense_path);
+}
+
+std::unique_ptr<PointSource> Scene::openPointFile(const fs::path& path) const {
+  return std::make_unique<EnuPointSource>(openModelFrameCloud(path), georeference_->modelToEnuTransform());
 }
 
 cv::Mat3b Scene::loadImage(const View& view) const {

@@ -20,7 +20,7 @@ struct TrainOptions {
   int checkpoint_interval = 500;
   bool depth_prior = true;
   std::string semantic_labels = "raw";  // raw | fused | gt
-  std::string instance_labels = "sam";  // sam | grouped | gt
+  std::string instance_labels = "sam";  // sam | gt | a RUN/labels folder of `group` (e.g. groups)
   InstanceMethod instance_method = InstanceMethod::Contrastive;
   int cluster_min_size = 30;        // HDBSCAN min_cluster_size for the contrastive embeddings
   // Optional overrides in the tiny-cuda-nn style: {"geometry": {"field": {...}, "training": {...}},

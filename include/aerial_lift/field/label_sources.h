@@ -1,9 +1,9 @@
 #pragma once
 // Which 2-D labels a stage trains on. Semantic: "raw" (the scene's labels/semantic), "fused"
 // (RUN/labels/fused, from label fusion) or "gt" (a synthetic scene's gt/semantic). Instance:
-// "sam" (the scene's SAM masks, ids local to each view), "grouped" (RUN/labels/groups, ids
-// consistent across views, from instance grouping) or "gt" (gt/instance); instance supervision
-// is restricted to the pixels the semantic labels call building.
+// "sam" (the scene's SAM masks), the name of a RUN/labels folder written by instance grouping
+// (e.g. "groups"; ids local to each view, like SAM's) or "gt" (gt/instance, ids consistent across
+// views); except for gt, supervision is restricted to the pixels the semantic labels call building.
 
 #include <functional>
 #include <opencv2/core.hpp>

@@ -35,6 +35,7 @@ class Run {
   const nlohmann::json* findStage(const std::string& name) const;
   bool stageDone(const std::string& name) const;
   std::filesystem::path checkpointPath(const std::string& stage) const;
+  // RUN/labels/<kind> (the labels folder itself is created with the run).
   std::filesystem::path labelsFolder(const std::string& kind) const { return folder_ / "labels" / kind; }
 
   void save() const;

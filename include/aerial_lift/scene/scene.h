@@ -79,6 +79,8 @@ class Scene {
 
   // The dense MVS cloud, positions and normals in ENU metres; Error when the scene has none.
   std::unique_ptr<PointSource> openDensePoints() const;
+  // Any cloud in the model frame (.ply or .las), mapped to ENU metres the same way.
+  std::unique_ptr<PointSource> openPointFile(const std::filesystem::path& path) const;
   bool hasDensePoints() const { return !inventory_.dense_path.empty(); }
 
   // Pixels of one view, checked against the view's camera size.

@@ -1,0 +1,23 @@
+#pragma once
+// `aerial_lift eval`: measures a run against a synthetic scene's ground truth (gt/) as the paper
+// measures itself on UrbanBIS, and scores the raw input labels the same way so every stage is
+// compared with its inputs:
+//   raw labels   2-D per-class IoU and mIoU of labels/semantic; PQ^scene of the raw SAM masks
+//                (each mask an instance, restricted to the pixels the raw labels call building)
+//   fields       PSNR, SSIM, depth error of the rendered test views; 2-D mIoU of the semantic
+//                field; PQ^scene of the instance field
+//   points       3-D mIoU over the dense points and per-point building PQ (after `query`)
+//   buildings    footprint IoU, height and area errors of the inventory (after `analyse`)
+// Everything is computed over the test views (and, for raw labels, also over all views).
+
+#include <nlohmann/json.hpp>
+
+namespace aerial_lift {
+
+class Scene;
+class Run;
+
+// `run` may be null (raw labels only). Sections whose inputs do not exist yet are left out.
+nlohmann::json evaluateScene(const Scene& scene, const Run* run);
+
+}  // namespace aerial_lift

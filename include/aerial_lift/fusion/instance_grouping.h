@@ -1,0 +1,51 @@
+#pragma once
+// Cross-view instance label grouping (Aerial Lifting, Algorithm 1). SAM splits a large building
+// differently in every view; other views, where the building is split elsewhere or not at all,
+// tell which pieces belong together. For a view: the (filtered) SAM masks of its overlapping
+// views are projected into it through the rendered depth with an occlusion test; masks of
+// different views whose intersection over the smaller area exceeds tau are merged into cross-view
+// masks; these are layered smallest first into a guidance map; the view's masks that have more
+// than half of their pixels on one guidance id form one group. Group ids are local to the view.
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "aerial_lift/fusion/view_projection.h"
+#include "aerial_lift/scene/sam_masks.h"
+
+namespace aerial_lift {
+
+class Scene;
+class Run;
+
+struct GroupingOptions {
+  double tau = 0.5;
+  double min_height = 10.0;   // metres, geometry-guided filtering
+  bool filter = true;         // geometry-guided filtering of nested masks
+  bool cross_view = true;     // cross-view grouping
+  int max_neighbours = 12;    // overlapping views used per view
+  int stride = 2;             // pixel step when projecting neighbours
+  std::string semantic_labels = "fused";  // which labels say "building" (fused, raw or gt)
+  std::string output = "groups";          // RUN/labels/<output>
+};
+
+// A view's masks (restricted to building pixels) and rendered depth.
+struct GroupingView {
+  DepthView depth;
+  cv::Mat1i masks;  // mask ids, 0 = none
+};
+
+// Group ids of `view`'s masks (0 = none) from its neighbours' masks.
+cv::Mat1i groupView(const GroupingView& view, const std::vector<const GroupingView*>& neighbours,
+                    const GroupingOptions& options);
+
+// Views that overlap `views[v]`: the ground footprints (XY extent of the depth points) overlap by
+// more than a fifth of the smaller one; at most max_neighbours, most overlapping first.
+std::vector<std::vector<std::size_t>> overlappingViews(const std::vector<DepthView>& views, int max_neighbours);
+
+// The `group` command: RUN/labels/<output>/<stem>.png (16-bit group ids) for every view.
+void groupInstanceLabels(const Scene& scene, Run& run, const GroupingOptions& options);
+
+}  // namespace aerial_lift

@@ -1,0 +1,31 @@
+#pragma once
+// Makes the building ids of labelled points spatially coherent, as a GIS user expects: each id's
+// points are split into connected pieces (PCL Euclidean clustering); the largest piece keeps the
+// id, other large pieces become buildings of their own (an id is never two far-apart places), and
+// small fragments (and building points left without an id) join the building they touch or, when
+// they touch none, lose their id. Buildings too small to be one are treated as fragments.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "aerial_lift/pointcloud/point_chunk.h"
+
+namespace aerial_lift {
+
+struct BuildingCleanupOptions {
+  double cluster_tolerance = 1.5;         // metres between points of one piece
+  std::size_t min_building_points = 150;  // smaller pieces are fragments
+  double attach_radius = 3.0;             // metres within which a fragment joins a building
+};
+
+struct BuildingCleanupStatistics {
+  int pieces_split_off = 0;    // became buildings of their own
+  int fragments_attached = 0;  // joined a neighbouring building
+  int fragments_dropped = 0;   // touched no building: id 0
+  int buildings = 0;           // distinct ids after the clean-up
+};
+
+// `points` must carry classes and building_ids; ids are renumbered 1..n at the end.
+BuildingCleanupStatistics cleanBuildingIds(PointChunk& points, int building_class, const BuildingCleanupOptions& options);
+
+}  // namespace aerial_lift

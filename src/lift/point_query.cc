@@ -1,0 +1,94 @@
+#include "aerial_lift/lift/point_query.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+
+#include "aerial_lift/core/error.h"
+#include "aerial_lift/core/progress.h"
+#include "aerial_lift/fusion/view_projection.h"
+#include "aerial_lift/scene/scene.h"
+
+namespace aerial_lift {
+namespace {
+
+constexpr std::size_t kChunk = 1 << 16;
+
+// Inside the image of at least one camera, in front of it.
+bool seen(const Eigen::Vector3d& point, const std::vector<const View*>& cameras, std::size_t& hint) {
+  Projection projection;
+  for (std::size_t k = 0; k < cameras.size(); ++k) {
+    const std::size_t v = (hint + k) % cameras.size();
+    if (project(*cameras[v], point, projection)) {
+      hint = v;  // neighbouring points are usually seen by the same camera
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+PointChunk queryPoints(const TrainedFields& fields, const std::vector<const View*>& cameras, PointSource& source,
+                       QueryStatistics& statistics) {
+  if (!fields.semantic) throw Error("querying points needs the semantic stage (aerial_lift train --stage semantic)");
+  const auto start = std::chrono::steady_clock::now();
+  PointChunk out;
+  PointChunk chunk;
+  Progress progress("query", source.count(), "points");
+  const int building = fields.building_class;
+  while (source.read(kChunk, chunk)) {
+    const std::size_t n = chunk.size();
+    std::vector<float> positions(3 * n);
+    std::vector<std::uint8_t> usable(n, 0);
+    std::vector<std::uint8_t> unseen(n, 0);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
+      std::size_t hint = 0;
+      for (std::size_t i = range.begin(); i < range.end(); ++i) {
+        const Eigen::Vector3f p = fields.box.normalize(chunk.positions[i]);
+        for (int a = 0; a < 3; ++a) positions[3 * i + a] = p[a];
+        const bool inside = (p.array() >= 0.0f).all() && (p.array() <= 1.0f).all();
+        if (!seen(chunk.positions[i], cameras, hint)) {
+          unseen[i] = 1;
+        } else if (inside && fields.occupancy->occupied(p.data())) {
+          usable[i] = 1;
+        }
+      }
+    });
+    RadianceField::Geometry geometry;
+    fields.radiance->evaluateGeometry(positions.data(), n, geometry, nullptr);
+    Eigen::MatrixXf input, logits, instance_outputs;
+    fields.semantic->forward(positions.data(), geometry.features, input, logits, nullptr);
+    if (fields.instance) fields.instance->forward(positions.data(), geometry.features, input, instance_outputs, nullptr);
+    const std::size_t base = out.size();
+    out.positions.insert(out.positions.end(), chunk.positions.begin(), chunk.positions.end());
+    out.normals.insert(out.normals.end(), chunk.normals.begin(), chunk.normals.end());
+    out.colors.insert(out.colors.end(), chunk.colors.begin(), chunk.colors.end());
+    out.classes.resize(base + n, 0);
+    out.building_ids.resize(base + n, 0);
+    out.confidences.resize(base + n, 0);
+    tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+      if (!usable[i]) return;
+      const auto column = logits.col(static_cast<Eigen::Index>(i));
+      const Eigen::VectorXf e = (column.array() - column.maxCoeff()).exp();
+      Eigen::Index label;
+      const float confidence = e.maxCoeff(&label) / e.sum();
+      out.classes[base + i] = static_cast<std::uint8_t>(label);
+      out.confidences[base + i] = static_cast<std::uint8_t>(confidence * 255.0f + 0.5f);
+      if (fields.instance && label == building)
+        out.building_ids[base + i] = fields.instanceId(instance_outputs.col(static_cast<Eigen::Index>(i)).data());
+    });
+    for (std::size_t i = 0; i < n; ++i) {
+      statistics.unseen += unseen[i];
+      statistics.off_surface += !unseen[i] && !usable[i];
+      statistics.labelled += usable[i];
+    }
+    statistics.points += n;
+    progress.advance(n);
+  }
+  statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace aerial_lift
