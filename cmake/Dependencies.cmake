@@ -9,6 +9,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GeographicLib REQUIRED)
 find_package(GDAL REQUIRED)
+find_package(PostgreSQL REQUIRED)
 find_package(draco REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
 # OpenMesh's own config: CGAL ships a FindOpenMesh module that would shadow it.

@@ -14,8 +14,8 @@ $SUDO apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config git ca-certificates \
   libpcl-dev libcgal-dev libgeographiclib-dev libopenmesh-dev libdraco-dev libeigen3-dev \
   libopencv-dev libtbb-dev libgdal-dev nlohmann-json3-dev libcli11-dev libembree-dev \
-  libnanoflann-dev libgtest-dev libgmock-dev \
-  colmap draco gdal-bin python3-gdal proj-bin
+  libnanoflann-dev libgtest-dev libgmock-dev libpq-dev \
+  colmap draco gdal-bin python3-gdal proj-bin postgresql-15-postgis-3 chromium fonts-dejavu-core
 # Node.js for the independent JavaScript readers (the machine's own Node.js if it has one).
 if ! command -v npm >/dev/null 2>&1; then
   $SUDO apt-get install -y --no-install-recommends nodejs npm

@@ -47,8 +47,8 @@ void setupTrain(CLI::App& app, const GlobalOptions&) {
   command->add_flag("!--no-depth-prior", o->train.depth_prior, "Geometry without the MVS depth prior (no depth loss, no MVS sampling)");
   command->add_option("--semantic-labels", o->train.semantic_labels, "2-D labels of the semantic field")
       ->check(CLI::IsMember({"raw", "fused", "gt"}));
-  command->add_option("--instance-labels", o->train.instance_labels, "Masks of the instance field")
-      ->check(CLI::IsMember({"sam", "grouped", "gt"}));
+  command->add_option("--instance-labels", o->train.instance_labels,
+                      "Masks of the instance field: sam, gt, or a RUN/labels folder written by group (e.g. groups)");
   command->add_option("--instance-method", o->instance_method, "Instance field method")
       ->check(CLI::IsMember({"contrastive", "assignment"}));
   command->add_option("--cluster-min-size", o->train.cluster_min_size, "HDBSCAN min_cluster_size (contrastive)");

@@ -85,6 +85,16 @@ void requireGeometry(const Run& run, const char* stage) {
                                                                   "(aerial_lift train --stage geometry)");
 }
 
+// Restores an interrupted stage from its last checkpoint, if it has one.
+template <typename Trainer>
+void resume(const Run& run, const char* stage, Trainer& trainer) {
+  const std::filesystem::path path = run.checkpointPath(stage);
+  if (!std::filesystem::exists(path)) return;
+  trainer.restore(Checkpoint::read(path));
+  Progress::message(std::string("train ") + stage,
+                    "resuming from iteration " + std::to_string(trainer.iteration()) + " (" + path.string() + ")");
+}
+
 bool skipDone(const Run& run, const char* stage) {
   if (!run.stageDone(stage)) return false;
   Progress::message(std::string("train ") + stage, "already done (" + run.checkpointPath(stage).string() + ")");
@@ -113,8 +123,7 @@ void trainGeometry(const Scene& scene, Run& run, const TrainOptions& options) {
   pixel_options.depth = config.depth_prior;
   const TrainingPixels pixels(scene, scene.trainViews(), pixel_options);
   GeometryTrainer trainer(pixels, run.box(), *field, *occupancy, config, run.seed());
-  if (std::filesystem::exists(run.checkpointPath("geometry")))
-    trainer.restore(Checkpoint::read(run.checkpointPath("geometry")));
+  resume(run, "geometry", trainer);
   runStage("geometry", run, trainer, config.iterations, options, [](const StepStatistics& s) {
     char note[128];
     std::snprintf(note, sizeof note, "psnr %.2f dB  loss %.5f  %zu rays  %.1f samples/ray",
@@ -150,8 +159,7 @@ void trainSemantic(const Scene& scene, Run& run, const TrainOptions& options) {
   const TrainingPixels pixels(scene, scene.trainViews(), pixel_options);
   SemanticTrainer trainer(pixels, run.box(), *geometry.radiance, *geometry.occupancy, geometry.marching, *head, config,
                           run.seed() + 11);
-  if (std::filesystem::exists(run.checkpointPath("semantic")))
-    trainer.restore(Checkpoint::read(run.checkpointPath("semantic")));
+  resume(run, "semantic", trainer);
   runStage("semantic", run, trainer, config.iterations, options, [](const LabelStepStatistics& s) {
     char note[96];
     std::snprintf(note, sizeof note, "cross-entropy %.4f  batch accuracy %.1f%%", s.loss, 100.0 * s.accuracy);
@@ -235,8 +243,7 @@ void trainInstance(const Scene& scene, Run& run, const TrainOptions& options) {
       instanceLabels(scene, run, record.at("labels").get<std::string>(), semantic, scene.trainViews());
   InstanceTrainer trainer(labels, run.box(), *geometry.radiance, *geometry.occupancy, geometry.marching, *head,
                           slow.get(), config, run.seed() + 21);
-  if (std::filesystem::exists(run.checkpointPath("instance")))
-    trainer.restore(Checkpoint::read(run.checkpointPath("instance")));
+  resume(run, "instance", trainer);
   const int min_cluster_size = record.value("cluster_min_size", options.cluster_min_size);
   runStage(
       "instance", run, trainer, config.iterations, options,

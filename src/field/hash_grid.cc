@@ -7,6 +7,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#if defined(__AVX2__) && defined(__FMA__)
+#include <immintrin.h>
+#endif
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -116,26 +119,98 @@ inline void HashGridEncoding::corners(const Level& level, const float* position,
   }
 }
 
+#if defined(__AVX2__) && defined(__FMA__)
+// Eight samples at a time for F = 2 (the configuration everyone uses): corner indices and
+// trilinear weights computed in AVX2 lanes, features fetched with gathers.
+void HashGridEncoding::forwardLevelAvx2(const Level& level, const float* const axes[3], std::size_t n, float* out0,
+                                        float* out1, std::size_t& done) const {
+  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+  __m256 scale[3];
+  __m256i top[3];
+  for (int a = 0; a < 3; ++a) {
+    scale[a] = _mm256_set1_ps(static_cast<float>(level.resolution[a]));
+    top[a] = _mm256_set1_epi32(level.resolution[a] - 1);
+  }
+  const __m256i mask = _mm256_set1_epi32(static_cast<int>(level.size - 1));
+  const __m256i offset = _mm256_set1_epi32(static_cast<int>(level.offset));
+  const __m256i prime_y = _mm256_set1_epi32(static_cast<int>(2654435761u));
+  const __m256i prime_z = _mm256_set1_epi32(805459861);
+  const __m256i stride_y = _mm256_set1_epi32(level.resolution[0] + 1);
+  const __m256i stride_z = _mm256_set1_epi32((level.resolution[0] + 1) * (level.resolution[1] + 1));
+  const __m256i unit = _mm256_set1_epi32(1);
+  const float* table = parameters_.data();
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    __m256i cell[3];
+    __m256 weight[3][2];
+    for (int a = 0; a < 3; ++a) {
+      const __m256 x = _mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(_mm256_loadu_ps(axes[a] + i), zero), one), scale[a]);
+      cell[a] = _mm256_min_epi32(_mm256_cvttps_epi32(x), top[a]);
+      weight[a][1] = _mm256_sub_ps(x, _mm256_cvtepi32_ps(cell[a]));
+      weight[a][0] = _mm256_sub_ps(one, weight[a][1]);
+    }
+    __m256i term[3][2];
+    term[0][0] = cell[0];
+    term[0][1] = _mm256_add_epi32(cell[0], unit);
+    if (level.hashed) {
+      term[1][0] = _mm256_mullo_epi32(cell[1], prime_y);
+      term[1][1] = _mm256_mullo_epi32(_mm256_add_epi32(cell[1], unit), prime_y);
+      term[2][0] = _mm256_mullo_epi32(cell[2], prime_z);
+      term[2][1] = _mm256_mullo_epi32(_mm256_add_epi32(cell[2], unit), prime_z);
+    } else {
+      term[1][0] = _mm256_mullo_epi32(cell[1], stride_y);
+      term[1][1] = _mm256_add_epi32(term[1][0], stride_y);
+      term[2][0] = _mm256_mullo_epi32(cell[2], stride_z);
+      term[2][1] = _mm256_add_epi32(term[2][0], stride_z);
+    }
+    __m256 feature0 = zero, feature1 = zero;
+    for (int c = 0; c < 8; ++c) {
+      const int bx = c & 1, by = (c >> 1) & 1, bz = (c >> 2) & 1;
+      __m256i index = level.hashed ? _mm256_and_si256(_mm256_xor_si256(_mm256_xor_si256(term[0][bx], term[1][by]), term[2][bz]), mask)
+                                   : _mm256_add_epi32(_mm256_add_epi32(term[0][bx], term[1][by]), term[2][bz]);
+      index = _mm256_slli_epi32(_mm256_add_epi32(index, offset), 1);  // float index of feature 0
+      const __m256 w = _mm256_mul_ps(_mm256_mul_ps(weight[0][bx], weight[1][by]), weight[2][bz]);
+      feature0 = _mm256_fmadd_ps(w, _mm256_i32gather_ps(table, index, 4), feature0);
+      feature1 = _mm256_fmadd_ps(w, _mm256_i32gather_ps(table + 1, index, 4), feature1);
+    }
+    _mm256_storeu_ps(out0 + i, feature0);
+    _mm256_storeu_ps(out1 + i, feature1);
+  }
+  done = i;
+}
+#endif
+
 void HashGridEncoding::forward(const float* positions, std::size_t n, float* features) const {
   const int F = config_.features_per_level;
   const int dims = outputDims();
-  // Blocks of samples in parallel, levels one after another inside a block: every thread reads
-  // all tables, each writes only its own samples' columns.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
+  // One level at a time per thread, so that each level's table stays in cache while all samples
+  // are looked up in it; results go to feature-major rows (no two threads share a cache line),
+  // then are transposed into the per-sample columns.
+  std::vector<float> axes(3 * n), rows(std::size_t(dims) * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) axes[a * n + i] = positions[3 * i + a];
+  const float* const axis_rows[3] = {axes.data(), axes.data() + n, axes.data() + 2 * n};
+  tbb::parallel_for(0, config_.levels, [&](int l) {
+    const Level& level = levels_[l];
+    float* out = rows.data() + std::size_t(l) * F * n;
+    std::size_t done = 0;
+#if defined(__AVX2__) && defined(__FMA__)
+    if (F == 2) forwardLevelAvx2(level, axis_rows, n, out, out + n, done);
+#endif
     Corners c;
-    for (int l = 0; l < config_.levels; ++l) {
-      const Level& level = levels_[l];
-      for (std::size_t i = range.begin(); i < range.end(); ++i) {
-        corners(level, positions + 3 * i, c);
-        float* out = features + std::size_t(dims) * i + l * F;
-        for (int f = 0; f < F; ++f) out[f] = 0.0f;
-        for (int k = 0; k < 8; ++k) {
-          const float* p = parameters_.data() + std::size_t(c.entry[k]) * F;
-          for (int f = 0; f < F; ++f) out[f] += c.weight[k] * p[f];
-        }
+    for (std::size_t i = done; i < n; ++i) {
+      const float p[3] = {axis_rows[0][i], axis_rows[1][i], axis_rows[2][i]};
+      corners(level, p, c);
+      for (int f = 0; f < F; ++f) out[f * n + i] = 0.0f;
+      for (int k = 0; k < 8; ++k) {
+        const float* entry = parameters_.data() + std::size_t(c.entry[k]) * F;
+        for (int f = 0; f < F; ++f) out[f * n + i] += c.weight[k] * entry[f];
       }
     }
   });
+  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::Map<Eigen::MatrixXf>(features, dims, static_cast<Eigen::Index>(n)) =
+      Eigen::Map<const RowMajor>(rows.data(), dims, static_cast<Eigen::Index>(n));
 }
 
 void HashGridEncoding::backward(const float* positions, std::size_t n, const float* feature_gradients,

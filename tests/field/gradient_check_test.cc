@@ -60,6 +60,27 @@ TEST(GradientCheck, HashGridParameters) {
   for (float v : gradient.values()) ASSERT_EQ(v, 0.0f);
 }
 
+// Batches take the vectorised path, single samples the scalar one: both must agree.
+TEST(HashGrid, BatchedAndSingleSampleEncodingsAgree) {
+  HashGridConfig config;
+  config.levels = 6;
+  config.log2_table_size = 10;
+  config.coarsest_resolution = 3;
+  config.finest_resolution = 90;
+  HashGridEncoding grid(config, {5.0, 3.0, 1.0}, 9);
+  std::mt19937 random(4);
+  std::uniform_real_distribution<float> unit(-0.1f, 1.1f);  // some outside the box: clamped
+  for (float& p : grid.parameters()) p = unit(random);
+  const int n = 37, dims = grid.outputDims();
+  std::vector<float> positions(3 * n), batch(dims * n), single(dims);
+  for (float& p : positions) p = unit(random);
+  grid.forward(positions.data(), n, batch.data());
+  for (int i = 0; i < n; ++i) {
+    grid.forward(positions.data() + 3 * i, 1, single.data());
+    for (int d = 0; d < dims; ++d) EXPECT_NEAR(batch[dims * i + d], single[d], 1e-5f) << "sample " << i << " dim " << d;
+  }
+}
+
 TEST(GradientCheck, MlpWeightsAndInputs) {
   Mlp mlp({5, 8, 2, 3}, 3);
   std::mt19937 random(2);

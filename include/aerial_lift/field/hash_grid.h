@@ -92,6 +92,11 @@ class HashGridEncoding {
     float weight[8];
   };
   void corners(const Level& level, const float* position, Corners& out) const;
+#if defined(__AVX2__) && defined(__FMA__)
+  // Writes features 0 and 1 of samples [0, done) of `level` (F = 2); the caller finishes the rest.
+  void forwardLevelAvx2(const Level& level, const float* const axes[3], std::size_t n, float* out0, float* out1,
+                        std::size_t& done) const;
+#endif
 
   HashGridConfig config_;
   std::vector<Level> levels_;

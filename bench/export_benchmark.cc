@@ -1,0 +1,272 @@
+#include "aerial_lift/bench/export_benchmark.h"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <random>
+#include <thread>
+
+#include "aerial_lift/core/error.h"
+#include "aerial_lift/core/parallel.h"
+#include "aerial_lift/exporters/draco_point_writer.h"
+#include "aerial_lift/exporters/las_writer.h"
+#include "aerial_lift/exporters/ply_point_writer.h"
+#include "aerial_lift/exporters/point_export.h"
+#include "aerial_lift/geo/crs_transform.h"
+#include "aerial_lift/scene/class_table.h"
+
+namespace aerial_lift {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr double kLasTargetPointsPerSecond = 20e6;
+constexpr double kHalfSide = 500.0;     // metres: a 1 km x 1 km city
+constexpr double kBlock = 100.0;        // street grid
+constexpr double kLot = 50.0;           // four lots per block
+constexpr double kBuildingSide = 36.0;  // footprint side, centred on its lot
+
+double seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+double peakRssMegabytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+// Synthetic labelled points, chunk by chunk (the chunks the writers receive).
+class SyntheticCity {
+ public:
+  SyntheticCity(const ClassTable& classes, std::uint32_t seed) : classes_(classes), random_(seed) {}
+
+  PointChunk chunk(std::size_t count) {
+    PointChunk points;
+    points.resize(count, false, true, true);
+    for (std::size_t i = 0; i < count; ++i) point(points, i);
+    return points;
+  }
+
+ private:
+  double uniform(double low, double high) {
+    return std::uniform_real_distribution<double>(low, high)(random_);
+  }
+
+  double ground(double x, double y) const {
+    return 0.8 * std::sin(x / 170.0) + 0.5 * std::cos(y / 130.0);
+  }
+
+  // Lots are numbered over the city; each holds one building whose height follows from its number.
+  double buildingHeight(int lot) const { return 8.0 + (lot * 7919 % 53); }
+
+  void set(PointChunk& points, std::size_t i, const Eigen::Vector3d& p, int class_id,
+           std::uint32_t building) {
+    points.positions[i] = p;
+    const auto& base = classes_.info(class_id).color;
+    const int shade = static_cast<int>(uniform(-25.0, 25.0));
+    for (int c = 0; c < 3; ++c)
+      points.colors[i][c] = static_cast<std::uint8_t>(std::clamp(base[c] + shade + 40, 0, 255));
+    points.classes[i] = static_cast<std::uint8_t>(class_id);
+    points.building_ids[i] = building;
+    points.confidences[i] = static_cast<std::uint8_t>(uniform(140.0, 255.99));
+  }
+
+  void point(PointChunk& points, std::size_t i) {
+    const double kind = uniform(0.0, 1.0);
+    const double x = uniform(-kHalfSide, kHalfSide), y = uniform(-kHalfSide, kHalfSide);
+    if (kind < 0.40) {
+      set(points, i, {x, y, ground(x, y) + uniform(-0.03, 0.03)}, classes_.ground(), 0);
+    } else if (kind < 0.75) {
+      // A building: the lot of (x, y), a point on its roof (70 %) or one of its four walls.
+      const int lots_per_side = static_cast<int>(2 * kHalfSide / kLot);
+      const int column = static_cast<int>((x + kHalfSide) / kLot),
+                row = static_cast<int>((y + kHalfSide) / kLot);
+      const int lot = row * lots_per_side + column;
+      const Eigen::Vector2d centre(-kHalfSide + (column + 0.5) * kLot,
+                                   -kHalfSide + (row + 0.5) * kLot);
+      const double base = ground(centre.x(), centre.y()), height = buildingHeight(lot);
+      const double h = kBuildingSide / 2;
+      Eigen::Vector3d p;
+      if (uniform(0.0, 1.0) < 0.7) {
+        p = {centre.x() + uniform(-h, h), centre.y() + uniform(-h, h),
+             base + height + uniform(-0.05, 0.05)};
+      } else {
+        const double along = uniform(-h, h), up = uniform(0.0, height);
+        switch (static_cast<int>(uniform(0.0, 4.0))) {
+          case 0: p = {centre.x() + along, centre.y() - h, base + up}; break;
+          case 1: p = {centre.x() + h, centre.y() + along, base + up}; break;
+          case 2: p = {centre.x() + along, centre.y() + h, base + up}; break;
+          default: p = {centre.x() - h, centre.y() + along, base + up}; break;
+        }
+      }
+      set(points, i, p, classes_.building(), static_cast<std::uint32_t>(lot + 1));
+    } else if (kind < 0.88) {
+      // A tree crown: a sphere of radius 4 m, 9 m up, at a street corner of the block grid.
+      const double cx = std::round(x / kBlock) * kBlock, cy = std::round(y / kBlock) * kBlock;
+      Eigen::Vector3d offset(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+      offset = offset.normalized() * 4.0 * std::cbrt(uniform(0.0, 1.0));
+      set(points, i, Eigen::Vector3d(cx + 6.0, cy + 6.0, ground(cx, cy) + 9.0) + offset,
+          classes_.tree(), 0);
+    } else if (kind < 0.92) {
+      // A car: a 4.5 x 1.8 x 1.5 m box parked along a street (x on the block grid).
+      const double street = std::round(x / kBlock) * kBlock + 4.0, at = std::round(y / 7.0) * 7.0;
+      set(points, i,
+          {street + uniform(-0.9, 0.9), at + uniform(-2.25, 2.25),
+           ground(street, at) + uniform(0.0, 1.5)},
+          classes_.car(), 0);
+    } else {
+      set(points, i, {x, y, ground(x, y) + uniform(0.0, 30.0)}, classes_.unlabelled(), 0);
+    }
+  }
+
+  const ClassTable& classes_;
+  std::mt19937_64 random_;
+};
+
+// Yields the benchmark's ENU chunks in turn.
+class ChunkSource : public PointSource {
+ public:
+  ChunkSource(const std::vector<PointChunk>& chunks, std::uint64_t count)
+      : chunks_(chunks), count_(count) {}
+  std::uint64_t count() const override { return count_; }
+  bool hasNormals() const override { return false; }
+  bool hasColors() const override { return true; }
+  bool read(std::size_t, PointChunk& chunk) override {
+    if (next_ == chunks_.size()) return false;
+    chunk = chunks_[next_++];
+    return true;
+  }
+
+ private:
+  const std::vector<PointChunk>& chunks_;
+  std::uint64_t count_;
+  std::size_t next_ = 0;
+};
+
+// Removes the benchmark's folder however the benchmark ends.
+class ScratchFolder {
+ public:
+  explicit ScratchFolder(const std::filesystem::path& parent)
+      : path_(parent / ("aerial_lift_bench_export_" + std::to_string(getpid()))) {
+    std::error_code error;
+    std::filesystem::create_directories(path_, error);
+    if (error) throw fileError(path_, "cannot be created: " + error.message());
+  }
+  ~ScratchFolder() {
+    std::error_code error;
+    std::filesystem::remove_all(path_, error);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+nlohmann::json rate(double elapsed, std::uint64_t points) {
+  return {{"seconds", elapsed}, {"points_per_second", elapsed > 0 ? points / elapsed : 0.0}};
+}
+
+// Adds the file's size to a stage's figures and removes the file.
+void recordFile(nlohmann::json& stage, const std::filesystem::path& path, std::uint64_t points) {
+  const auto bytes = std::filesystem::file_size(path);
+  stage["bytes"] = bytes;
+  stage["bytes_per_point"] = points ? static_cast<double>(bytes) / points : 0.0;
+  stage["peak_rss_mb"] = peakRssMegabytes();
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+
+nlohmann::json runExportBenchmark(const ExportBenchmarkOptions& options) {
+  if (options.points == 0) throw Error("bench export needs at least 1 point");
+  if (options.chunk_points == 0) throw Error("bench export needs chunks of at least 1 point");
+  const ClassTable classes = ClassTable::defaults();
+  const Georeference georeference = Georeference::atOrigin(22.5431, 113.9366, 0.0);
+  const Crs utm = georeference.defaultCrs();
+  const ScratchFolder scratch(options.folder.empty() ? std::filesystem::temp_directory_path()
+                                                     : options.folder);
+  const std::uint64_t n = options.points;
+
+  nlohmann::json result;
+  result["points"] = n;
+  result["chunk_points"] = options.chunk_points;
+  result["crs"] = utm.code();
+  result["threads"] = threadCount();
+  result["hardware_threads"] = std::thread::hardware_concurrency();
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) == 3) result["load_average_before"] = {load[0], load[1], load[2]};
+
+  auto start = Clock::now();
+  SyntheticCity city(classes, options.seed);
+  std::vector<PointChunk> enu;
+  Eigen::AlignedBox3d enu_bounds;
+  for (std::uint64_t made = 0; made < n; made += options.chunk_points) {
+    enu.push_back(city.chunk(
+        static_cast<std::size_t>(std::min<std::uint64_t>(options.chunk_points, n - made))));
+    for (const auto& p : enu.back().positions) enu_bounds.extend(p);
+  }
+  result["generate_seconds"] = seconds(start);
+  result["enu_extent_m"] = {enu_bounds.sizes().x(), enu_bounds.sizes().y(), enu_bounds.sizes().z()};
+  result["peak_rss_mb_after_generate"] = peakRssMegabytes();
+
+  nlohmann::json& stages = result["stages"];
+  std::vector<PointChunk> converted = enu;
+  const CrsTransform transform(georeference, utm);
+  start = Clock::now();
+  for (PointChunk& chunk : converted) transform.fromEnu(chunk.positions);
+  stages["enu_to_utm"] = rate(seconds(start), n);
+
+  PointSetDescription description;
+  description.count = n;
+  for (const PointChunk& chunk : converted)
+    for (const auto& p : chunk.positions) description.bounds.extend(p);
+  description.has_colors = description.has_labels = true;
+  description.crs = utm;
+  description.classes = &classes;
+
+  const auto writeAll = [&](PointWriter& writer, const std::string& name) {
+    const std::filesystem::path path = scratch.path() / name;
+    start = Clock::now();
+    writer.open(path, description);
+    for (const PointChunk& chunk : converted) writer.write(chunk);
+    const double buffered = seconds(start);
+    writer.commit();
+    nlohmann::json stage = rate(seconds(start), n);
+    stage["seconds_in_write"] = buffered;
+    recordFile(stage, path, n);
+    return stage;
+  };
+  LasWriter las;
+  stages["las"] = writeAll(las, "points.las");
+  stages["las"]["target_points_per_second"] = kLasTargetPointsPerSecond;
+  PlyWriter ply;
+  stages["ply"] = writeAll(ply, "points.ply");
+
+  {
+    ChunkSource source(enu, n);
+    LasWriter writer;
+    PointExportOptions export_options;
+    export_options.enu_bounds = enu_bounds;
+    export_options.chunk_points = options.chunk_points;
+    const std::filesystem::path path = scratch.path() / "pipeline.las";
+    const PointExportSummary summary =
+        exportPoints(source, georeference, utm, writer, path, classes, export_options);
+    stages["pipeline_las"] = rate(summary.seconds, summary.points);
+    recordFile(stages["pipeline_las"], path, n);
+  }
+
+  DracoWriter draco;
+  stages["draco"] = writeAll(draco, "points.drc");
+  result["peak_rss_mb"] = peakRssMegabytes();
+  if (getloadavg(load, 3) == 3) result["load_average_after"] = {load[0], load[1], load[2]};
+  return result;
+}
+
+}  // namespace aerial_lift

@@ -1,0 +1,243 @@
+#include "aerial_lift/analytics/inventory_io.h"
+
+#include <cmath>
+#include <limits>
+
+#include "aerial_lift/core/atomic_file.h"
+#include "aerial_lift/core/error.h"
+#include "aerial_lift/core/json_file.h"
+
+namespace aerial_lift {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kType = "aerial_lift building inventory";
+constexpr int kVersion = 1;
+
+const char* surfaceName(SurfaceType surface) {
+  switch (surface) {
+    case SurfaceType::Ground: return "ground";
+    case SurfaceType::Wall: return "wall";
+    case SurfaceType::Roof: return "roof";
+  }
+  return "roof";
+}
+
+json ringToJson(const Ring& ring) {
+  json points = json::array();
+  for (const Eigen::Vector2d& p : ring.points) points.push_back({p.x(), p.y()});
+  return points;
+}
+
+json meshToJson(const BuildingMesh& mesh) {
+  json vertices = json::array(), triangles = json::array(), surfaces = json::array();
+  for (const Eigen::Vector3d& v : mesh.vertices) vertices.push_back({v.x(), v.y(), v.z()});
+  for (const auto& t : mesh.triangles) triangles.push_back({t[0], t[1], t[2]});
+  for (SurfaceType s : mesh.surfaces) surfaces.push_back(surfaceName(s));
+  return {{"vertices", vertices}, {"triangles", triangles}, {"surfaces", surfaces}};
+}
+
+json buildingToJson(const Building& b) {
+  json footprint = json::array();
+  for (const Polygon& part : b.footprint) {
+    json rings = json::array({ringToJson(part.outer)});
+    for (const Ring& hole : part.holes) rings.push_back(ringToJson(hole));
+    footprint.push_back(rings);
+  }
+  json planes = json::array();
+  for (const RoofPlane& p : b.roof_planes)
+    planes.push_back({{"plane", {p.plane[0], p.plane[1], p.plane[2], p.plane[3]}},
+                      {"slope_deg", p.slope_deg},
+                      {"area_m2", p.area_m2},
+                      {"points", p.points}});
+  return {{"id", b.id},
+          {"footprint", footprint},
+          {"ground_z", b.ground_z},
+          {"roof_z_min", b.roof_z_min},
+          {"roof_z_50p", b.roof_z_50p},
+          {"roof_z_70p", b.roof_z_70p},
+          {"roof_z_max", b.roof_z_max},
+          {"height", b.height},
+          {"height_70p", b.height_70p},
+          {"footprint_area_m2", b.footprint_area_m2},
+          {"roof_area_m2", b.roof_area_m2},
+          {"volume_m3", b.volume_m3},
+          {"n_points", b.n_points},
+          {"point_density_per_m2", b.point_density_per_m2},
+          {"centroid", {{"lat", b.centroid.lat}, {"lon", b.centroid.lon}, {"height", b.centroid.height}}},
+          {"roof_type", b.roof_type},
+          {"roof_planes", planes},
+          {"lod12", meshToJson(b.lod12)},
+          {"lod22", b.lod22 ? meshToJson(*b.lod22) : json(nullptr)}};
+}
+
+// Reading: every accessor names what it reads in the error ("<source>: building 3: ...").
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& where, const std::string& problem) const {
+    throw Error(source_ + ": " + where + ": " + problem);
+  }
+
+  const json& member(const json& object, const char* key, const std::string& where) const {
+    if (!object.is_object()) fail(where, "is not an object");
+    const auto it = object.find(key);
+    if (it == object.end()) fail(where, std::string("has no \"") + key + "\"");
+    return *it;
+  }
+  const json& array(const json& value, const std::string& where) const {
+    if (!value.is_array()) fail(where, "is not an array");
+    return value;
+  }
+  double number(const json& value, const std::string& where) const {
+    if (!value.is_number()) fail(where, "is not a number");
+    const double x = value.get<double>();
+    if (!std::isfinite(x)) fail(where, "is not finite");
+    return x;
+  }
+  double number(const json& object, const char* key, const std::string& where) const {
+    return number(member(object, key, where), where + "." + key);
+  }
+  std::uint64_t count(const json& value, const std::string& where, std::uint64_t limit) const {
+    if (!value.is_number_unsigned() && !(value.is_number_integer() && value.get<std::int64_t>() >= 0))
+      fail(where, "is not a non-negative integer");
+    const auto x = value.get<std::uint64_t>();
+    if (x > limit) fail(where, "is " + std::to_string(x) + ", more than " + std::to_string(limit));
+    return x;
+  }
+  std::string text(const json& value, const std::string& where) const {
+    if (!value.is_string()) fail(where, "is not a string");
+    return value.get<std::string>();
+  }
+  template <int N>
+  Eigen::Matrix<double, N, 1> vector(const json& value, const std::string& where) const {
+    array(value, where);
+    if (value.size() != N) fail(where, "does not hold " + std::to_string(N) + " numbers");
+    Eigen::Matrix<double, N, 1> v;
+    for (int i = 0; i < N; ++i) v[i] = number(value[static_cast<std::size_t>(i)], where + "[" + std::to_string(i) + "]");
+    return v;
+  }
+
+  Ring ring(const json& value, const std::string& where) const {
+    Ring ring;
+    array(value, where);
+    if (value.size() < 3) fail(where, "has fewer than 3 points");
+    for (std::size_t i = 0; i < value.size(); ++i)
+      ring.points.push_back(vector<2>(value[i], where + "[" + std::to_string(i) + "]"));
+    return ring;
+  }
+
+  BuildingMesh mesh(const json& value, const std::string& where) const {
+    BuildingMesh mesh;
+    const json& vertices = array(member(value, "vertices", where), where + ".vertices");
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      mesh.vertices.push_back(vector<3>(vertices[i], where + ".vertices[" + std::to_string(i) + "]"));
+    const json& triangles = array(member(value, "triangles", where), where + ".triangles");
+    const std::uint64_t last_vertex = mesh.vertices.empty() ? 0 : mesh.vertices.size() - 1;
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+      const std::string at = where + ".triangles[" + std::to_string(i) + "]";
+      if (!triangles[i].is_array() || triangles[i].size() != 3) fail(at, "is not an array of 3 vertex indices");
+      if (mesh.vertices.empty()) fail(at, "refers to a vertex of a mesh without vertices");
+      std::array<std::uint32_t, 3> t{};
+      for (std::size_t k = 0; k < 3; ++k)
+        t[k] = static_cast<std::uint32_t>(count(triangles[i][k], at + "[" + std::to_string(k) + "]", last_vertex));
+      mesh.triangles.push_back(t);
+    }
+    const json& surfaces = array(member(value, "surfaces", where), where + ".surfaces");
+    if (surfaces.size() != mesh.triangles.size())
+      fail(where + ".surfaces", "holds " + std::to_string(surfaces.size()) + " types for " +
+                                    std::to_string(mesh.triangles.size()) + " triangles");
+    for (std::size_t i = 0; i < surfaces.size(); ++i) {
+      const std::string at = where + ".surfaces[" + std::to_string(i) + "]";
+      const std::string name = text(surfaces[i], at);
+      if (name == "ground") mesh.surfaces.push_back(SurfaceType::Ground);
+      else if (name == "wall") mesh.surfaces.push_back(SurfaceType::Wall);
+      else if (name == "roof") mesh.surfaces.push_back(SurfaceType::Roof);
+      else fail(at, "is \"" + name + "\", not ground, wall or roof");
+    }
+    return mesh;
+  }
+
+  Building building(const json& value, const std::string& where) const {
+    Building b;
+    b.id = static_cast<std::uint32_t>(count(member(value, "id", where), where + ".id", std::numeric_limits<std::uint32_t>::max()));
+    const json& footprint = array(member(value, "footprint", where), where + ".footprint");
+    for (std::size_t p = 0; p < footprint.size(); ++p) {
+      const std::string at = where + ".footprint[" + std::to_string(p) + "]";
+      const json& rings = array(footprint[p], at);
+      if (rings.empty()) fail(at, "has no outer ring");
+      Polygon polygon;
+      polygon.outer = ring(rings[0], at + "[0]");
+      for (std::size_t r = 1; r < rings.size(); ++r) polygon.holes.push_back(ring(rings[r], at + "[" + std::to_string(r) + "]"));
+      b.footprint.push_back(std::move(polygon));
+    }
+    b.ground_z = number(value, "ground_z", where);
+    b.roof_z_min = number(value, "roof_z_min", where);
+    b.roof_z_50p = number(value, "roof_z_50p", where);
+    b.roof_z_70p = number(value, "roof_z_70p", where);
+    b.roof_z_max = number(value, "roof_z_max", where);
+    b.height = number(value, "height", where);
+    b.height_70p = number(value, "height_70p", where);
+    b.footprint_area_m2 = number(value, "footprint_area_m2", where);
+    b.roof_area_m2 = number(value, "roof_area_m2", where);
+    b.volume_m3 = number(value, "volume_m3", where);
+    b.n_points = count(member(value, "n_points", where), where + ".n_points", std::numeric_limits<std::uint64_t>::max());
+    b.point_density_per_m2 = number(value, "point_density_per_m2", where);
+    const json& centroid = member(value, "centroid", where);
+    b.centroid.lat = number(centroid, "lat", where + ".centroid");
+    b.centroid.lon = number(centroid, "lon", where + ".centroid");
+    b.centroid.height = number(centroid, "height", where + ".centroid");
+    b.roof_type = text(member(value, "roof_type", where), where + ".roof_type");
+    const json& planes = array(member(value, "roof_planes", where), where + ".roof_planes");
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+      const std::string at = where + ".roof_planes[" + std::to_string(i) + "]";
+      RoofPlane plane;
+      plane.plane = vector<4>(member(planes[i], "plane", at), at + ".plane");
+      plane.slope_deg = number(planes[i], "slope_deg", at);
+      plane.area_m2 = number(planes[i], "area_m2", at);
+      plane.points = count(member(planes[i], "points", at), at + ".points", std::numeric_limits<std::uint64_t>::max());
+      b.roof_planes.push_back(plane);
+    }
+    b.lod12 = mesh(member(value, "lod12", where), where + ".lod12");
+    const json& lod22 = member(value, "lod22", where);
+    if (!lod22.is_null()) b.lod22 = mesh(lod22, where + ".lod22");
+    return b;
+  }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+json inventoryToJson(const BuildingInventory& inventory) {
+  json buildings = json::array();
+  for (const Building& b : inventory.buildings) buildings.push_back(buildingToJson(b));
+  return {{"type", kType}, {"version", kVersion}, {"frame", "ENU metres"}, {"buildings", buildings}};
+}
+
+BuildingInventory inventoryFromJson(const json& value, const std::string& source_for_errors) {
+  const Reader reader(source_for_errors);
+  const std::string type = reader.text(reader.member(value, "type", "inventory"), "inventory.type");
+  if (type != kType) reader.fail("inventory.type", "is \"" + type + "\", not \"" + kType + "\"");
+  const auto version = reader.count(reader.member(value, "version", "inventory"), "inventory.version", 1000000);
+  if (version != kVersion)
+    reader.fail("inventory.version", "is " + std::to_string(version) + "; this build reads version " + std::to_string(kVersion));
+  BuildingInventory inventory;
+  const json& buildings = reader.array(reader.member(value, "buildings", "inventory"), "inventory.buildings");
+  for (std::size_t i = 0; i < buildings.size(); ++i)
+    inventory.buildings.push_back(reader.building(buildings[i], "building " + std::to_string(i)));
+  return inventory;
+}
+
+void writeInventory(const std::filesystem::path& path, const BuildingInventory& inventory) {
+  writeTextFileAtomically(path, inventoryToJson(inventory).dump() + "\n");
+}
+
+BuildingInventory readInventory(const std::filesystem::path& path) {
+  return inventoryFromJson(readJsonFile(path), path.string());
+}
+
+}  // namespace aerial_lift

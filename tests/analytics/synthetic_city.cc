@@ -1,0 +1,118 @@
+#include "synthetic_city.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "aerial_lift/core/error.h"
+#include "aerial_lift/core/json_file.h"
+#include "aerial_lift/geometry/polygon_boolean.h"
+#include "aerial_lift/pointcloud/ply_reader.h"
+#include "aerial_lift/scene/scene.h"
+
+namespace aerial_lift::testing {
+namespace {
+
+double median(std::vector<double> values) {
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+}  // namespace
+
+PointChunk truthLabelledPoints(const std::filesystem::path& scene_path) {
+  const Scene scene = Scene::open(scene_path, {false});
+  PointChunk points, chunk;
+  const auto dense = scene.openDensePoints();
+  while (dense->read(1 << 16, chunk)) {
+    points.positions.insert(points.positions.end(), chunk.positions.begin(), chunk.positions.end());
+    points.normals.insert(points.normals.end(), chunk.normals.begin(), chunk.normals.end());
+  }
+  PlyReader labels(scene_path / "gt" / "points.ply");
+  while (labels.read(1 << 16, chunk)) {
+    points.classes.insert(points.classes.end(), chunk.classes.begin(), chunk.classes.end());
+    points.building_ids.insert(points.building_ids.end(), chunk.building_ids.begin(), chunk.building_ids.end());
+  }
+  if (points.classes.size() != points.size() || points.building_ids.size() != points.size())
+    throw Error("gt/points.ply does not label every dense point");
+  return points;
+}
+
+std::vector<TruthBuilding> truthBuildings(const std::filesystem::path& scene, const Georeference& georeference) {
+  const nlohmann::json collection = readJsonFile(scene / "gt" / "buildings.geojson");
+  std::vector<TruthBuilding> buildings;
+  for (const auto& feature : collection.at("features")) {
+    const auto& properties = feature.at("properties");
+    TruthBuilding b;
+    b.id = properties.at("building_id").get<std::uint32_t>();
+    b.ground_z = properties.at("ground_z").get<double>();
+    b.roof_z_max = properties.at("roof_z_max").get<double>();
+    b.height = properties.at("height").get<double>();
+    b.footprint_area_m2 = properties.at("footprint_area_m2").get<double>();
+    b.volume_m3 = properties.at("volume_m3").get<double>();
+    b.roof_type = properties.at("roof_type").get<std::string>();
+    b.in_survey_area = properties.at("in_survey_area").get<bool>();
+    Polygon polygon;
+    bool outer = true;
+    for (const auto& ring_json : feature.at("geometry").at("coordinates")) {
+      Ring ring;
+      for (const auto& position : ring_json) {
+        const GeodeticPoint g{position.at(1).get<double>(), position.at(0).get<double>(), b.ground_z};
+        ring.points.push_back(georeference.geodeticToEnu(g).head<2>());
+      }
+      ring.points.pop_back();  // RFC 7946 rings repeat their first position
+      (outer ? polygon.outer : polygon.holes.emplace_back()) = std::move(ring);
+      outer = false;
+    }
+    orient(polygon);
+    b.footprint = {polygon};
+    buildings.push_back(std::move(b));
+  }
+  return buildings;
+}
+
+CityFigures compareWithTruth(const BuildingInventory& inventory, const std::vector<TruthBuilding>& truth) {
+  std::map<std::uint32_t, const Building*> by_id;
+  for (const Building& b : inventory.buildings) by_id[b.id] = &b;
+  CityFigures figures;
+  std::vector<double> ious, height_errors, volume_errors;
+  std::size_t same_type = 0, with_lod22 = 0;
+  for (const TruthBuilding& t : truth) {
+    if (!t.in_survey_area) continue;
+    ++figures.compared;
+    const auto it = by_id.find(t.id);
+    if (it == by_id.end()) {
+      ious.push_back(0.0);
+      continue;
+    }
+    const Building& b = *it->second;
+    ++figures.found;
+    ious.push_back(iou(b.footprint, t.footprint));
+    height_errors.push_back(std::abs(b.height - t.height));
+    volume_errors.push_back(std::abs(b.volume_m3 - t.volume_m3) / t.volume_m3);
+    same_type += b.roof_type == t.roof_type ? 1 : 0;
+    with_lod22 += b.lod22 ? 1 : 0;
+  }
+  figures.median_iou = median(ious);
+  figures.median_height_error = median(height_errors);
+  figures.median_volume_error = median(volume_errors);
+  if (figures.found > 0) {
+    figures.roof_type_agreement = static_cast<double>(same_type) / static_cast<double>(figures.found);
+    figures.lod22_share = static_cast<double>(with_lod22) / static_cast<double>(figures.found);
+  }
+  return figures;
+}
+
+std::string describe(const CityFigures& f) {
+  std::ostringstream text;
+  text << f.found << " of " << f.compared << " buildings found; median footprint IoU " << f.median_iou
+       << ", median |height error| " << f.median_height_error << " m, median volume error "
+       << 100 * f.median_volume_error << " %, roof type agreement " << 100 * f.roof_type_agreement
+       << " %, LoD2.2 for " << 100 * f.lod22_share << " %";
+  return text.str();
+}
+
+}  // namespace aerial_lift::testing

@@ -1,0 +1,121 @@
+// writePostgis against a real throwaway PostgreSQL 15 + PostGIS server: rows, SRID, geometry
+// types, areas, closed solids and attribute values read back with psql; exporting a run again
+// replaces its rows; a table of another SRID or a database without PostGIS is a clear error that
+// changes nothing.
+#include "aerial_lift/exporters/postgis_writer.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "aerial_lift/core/error.h"
+#include "building_test_inventory.h"
+#include "postgres_server.h"
+
+namespace aerial_lift {
+namespace {
+
+class PostgisWriter : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    try {
+      server_ = new testing::PostgresServer;
+    } catch (const std::exception& e) {
+      start_error_ = e.what();
+    }
+  }
+  static void TearDownTestSuite() {
+    delete server_;
+    server_ = nullptr;
+  }
+  void SetUp() override { ASSERT_NE(server_, nullptr) << start_error_; }
+
+  static testing::PostgresServer* server_;
+  static std::string start_error_;
+};
+
+testing::PostgresServer* PostgisWriter::server_ = nullptr;
+std::string PostgisWriter::start_error_;
+
+TEST_F(PostgisWriter, WritesOneRowPerBuildingAndReplacesARunOnReexport) {
+  const Georeference georeference = testing::shenzhenGeoreference();
+  const BuildingInventory inventory = testing::testInventory(georeference);
+  const BuildingExportContext run_a{inventory, georeference, utmCrs(49, true), "run-a", {}, "aerial_lift test"};
+  writePostgis(server_->dsn(), run_a);
+  writePostgis(server_->dsn(), run_a);
+  EXPECT_EQ(server_->query("SELECT count(*) FROM aerial_lift_buildings"), "3\n");
+
+  EXPECT_EQ(server_->query("SELECT DISTINCT ST_SRID(footprint), ST_SRID(lod12), GeometryType(footprint), "
+                           "ST_NDims(footprint), GeometryType(lod12) FROM aerial_lift_buildings"),
+            "32649|32649|MULTIPOLYGON|3|POLYHEDRALSURFACE\n");
+  EXPECT_EQ(server_->query("SELECT building_id, ST_IsValid(footprint), ST_IsClosed(lod12), "
+                           "lod22 IS NOT NULL AND ST_IsClosed(lod22), ST_NumInteriorRings(ST_GeometryN(footprint, 1)) "
+                           "FROM aerial_lift_buildings ORDER BY building_id"),
+            "1|t|t|f|0\n2|t|t|f|1\n3|t|t|t|0\n");
+  // UTM areas: the ground areas (the attribute) times the squared scale factor, about 1.0014.
+  EXPECT_EQ(server_->query("SELECT building_id, footprint_area_m2, round((ST_Area(footprint) / footprint_area_m2 - "
+                           "1.0014)::numeric * 1000) FROM aerial_lift_buildings ORDER BY building_id"),
+            "1|240|0\n2|950|0\n3|150|0\n");
+  EXPECT_EQ(server_->query("SELECT height, height_70p, roof_type, n_points, n_roof_planes, round(ground_z::numeric, 3), "
+                           "software FROM aerial_lift_buildings WHERE building_id = 3"),
+            "10|8.8|slanted|2400|2|3.000|aerial_lift test\n");
+  // The LoD 1.2 solid spans ground_z to roof_z_70p (ellipsoidal heights near the origin).
+  EXPECT_EQ(server_->query("SELECT round(ST_ZMin(lod12)::numeric, 2), round(ST_ZMax(lod12)::numeric, 2), "
+                           "round(ST_ZMax(lod22)::numeric, 2) FROM aerial_lift_buildings WHERE building_id = 3"),
+            "3.00|11.80|13.00\n");
+
+  // Another run lives beside it; re-exporting that run with fewer buildings replaces its rows.
+  BuildingInventory two = inventory;
+  two.buildings.pop_back();
+  const BuildingExportContext run_b{two, georeference, utmCrs(49, true), "run-b", {}, "aerial_lift test"};
+  writePostgis(server_->dsn(), run_b);
+  EXPECT_EQ(server_->query("SELECT run_id, count(*) FROM aerial_lift_buildings GROUP BY run_id ORDER BY run_id"),
+            "run-a|3\nrun-b|2\n");
+  two.buildings.pop_back();
+  writePostgis(server_->dsn(), run_b);
+  EXPECT_EQ(server_->query("SELECT run_id, count(*) FROM aerial_lift_buildings GROUP BY run_id ORDER BY run_id"),
+            "run-a|3\nrun-b|1\n");
+
+  EXPECT_EQ(server_->query("SELECT col_description('aerial_lift_buildings'::regclass, attnum) FROM pg_attribute "
+                           "WHERE attrelid = 'aerial_lift_buildings'::regclass AND attname = 'height'"),
+            "roof_z_max - ground_z (m)\n");
+}
+
+TEST_F(PostgisWriter, TableOfAnotherSridIsAClearErrorThatChangesNothing) {
+  const Georeference shenzhen = testing::shenzhenGeoreference();
+  const BuildingInventory inventory = testing::testInventory(shenzhen);
+  writePostgis(server_->dsn(), {inventory, shenzhen, utmCrs(49, true), "keep", {}, ""}, "srid_guard");
+  const Georeference sydney = testing::sydneyGeoreference();
+  const BuildingInventory southern = testing::testInventory(sydney);
+  try {
+    writePostgis(server_->dsn(), {southern, sydney, sydney.defaultCrs(), "keep", {}, ""}, "srid_guard");
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("PostgreSQL host=127.0.0.1"), std::string::npos) << message;
+    EXPECT_NE(message.find("SRID 32649, this export is SRID 32756"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos);
+  }
+  EXPECT_EQ(server_->query("SELECT count(*), min(ST_SRID(footprint)) FROM srid_guard WHERE run_id = 'keep'"),
+            "3|32649\n");
+}
+
+TEST_F(PostgisWriter, DatabaseWithoutPostgisAndBadTableNamesAreClearErrors) {
+  const Georeference georeference = testing::shenzhenGeoreference();
+  const BuildingInventory inventory = testing::testInventory(georeference);
+  const BuildingExportContext context{inventory, georeference, utmCrs(49, true), "run", {}, ""};
+  try {
+    writePostgis(server_->dsn("plain"), context);
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("dbname=plain user=postgres: the PostGIS extension is not installed"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(writePostgis(server_->dsn(), context, "Robert'); DROP TABLE x;--"), Error);
+  const BuildingExportContext no_run{inventory, georeference, utmCrs(49, true), "", {}, ""};
+  EXPECT_THROW(writePostgis(server_->dsn(), no_run), Error);
+  EXPECT_EQ(server_->query("SELECT count(*) FROM pg_tables WHERE tablename = 'aerial_lift_buildings'", "plain"), "0\n");
+}
+
+}  // namespace
+}  // namespace aerial_lift
