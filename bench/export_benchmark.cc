@@ -1,6 +1,5 @@
 #include "aerial_lift/bench/export_benchmark.h"
 
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,6 +18,8 @@
 #include "aerial_lift/geo/crs_transform.h"
 #include "aerial_lift/scene/class_table.h"
 
+#include "peak_memory.h"
+
 namespace aerial_lift {
 namespace {
 
@@ -32,12 +33,6 @@ constexpr double kBuildingSide = 36.0;  // footprint side, centred on its lot
 
 double seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-double peakRssMegabytes() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
 }
 
 // Synthetic labelled points, chunk by chunk (the chunks the writers receive).

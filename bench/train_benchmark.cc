@@ -1,6 +1,5 @@
 #include "aerial_lift/bench/train_benchmark.h"
 
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -10,14 +9,10 @@
 #include "aerial_lift/field/geometry_trainer.h"
 #include "aerial_lift/scene/scene.h"
 
+#include "peak_memory.h"
+
 namespace aerial_lift {
 namespace {
-
-double peakRssMegabytes() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
-}
 
 // Test-view pixels (every second row and column) with their true colours.
 struct TestPixels {

@@ -91,7 +91,7 @@ Rgb grassAlbedo(const City& city, const SurfacePoint& p) {
   return mixRgb(green, Rgb(0.27f, 0.26f, 0.15f) * static_cast<float>(1.0 + 0.2 * n), 0.8 * dry);
 }
 
-Rgb roofAlbedo(const City& city, const SurfacePoint& p, const Building& b) {
+Rgb roofAlbedo(const City& city, const SurfacePoint& p, const CityBuilding& b) {
   const double d = city.texture_detail;
   const double x = p.position.x(), y = p.position.y();
   const double gravel = fractalNoise2(textureKey(city, 5, b.id), x, y, 1.0 / (4 * d), 3);
@@ -109,7 +109,7 @@ Rgb roofAlbedo(const City& city, const SurfacePoint& p, const Building& b) {
   return albedo;
 }
 
-Rgb wallAlbedo(const City& city, const SurfacePoint& p, const Building& b) {
+Rgb wallAlbedo(const City& city, const SurfacePoint& p, const CityBuilding& b) {
   const double d = city.texture_detail;
   const Eigen::Vector2d local = b.toLocal(p.position.head<2>());
   const Eigen::Vector2d normal_local = Eigen::Rotation2Dd(-b.angle) * p.normal.head<2>();
@@ -127,7 +127,7 @@ Rgb wallAlbedo(const City& city, const SurfacePoint& p, const Building& b) {
 }  // namespace
 
 Rgb surfaceAlbedo(const City& city, const SurfacePoint& p) {
-  const Building* building = city.building(p.building_id);
+  const CityBuilding* building = city.building(p.building_id);
   Rgb albedo = Rgb::Zero();
   switch (p.surface) {
     case SurfaceKind::Road:

@@ -14,7 +14,7 @@ double rounded(double value, double step) { return std::round(value / step) * st
 nlohmann::json buildingsGeoJson(const City& city, const Georeference& georeference) {
   using nlohmann::json;
   json features = json::array();
-  for (const Building& b : city.buildings) {
+  for (const CityBuilding& b : city.buildings) {
     json rings = json::array();
     Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
     const auto footprint = b.footprintRings();

@@ -50,23 +50,23 @@ std::string roofShapeName(RoofShape shape) {
   return "flat";
 }
 
-bool Building::cellInside(int i, int j) const {
+bool CityBuilding::cellInside(int i, int j) const {
   if (i < 0 || j < 0 || i >= nx() || j >= ny()) return false;
   return inside[static_cast<std::size_t>(j * nx() + i)] != 0;
 }
 
-Eigen::Vector2d Building::toWorld(const Eigen::Vector2d& local) const {
+Eigen::Vector2d CityBuilding::toWorld(const Eigen::Vector2d& local) const {
   const double c = std::cos(angle), s = std::sin(angle);
   return origin + Eigen::Vector2d(c * local.x() - s * local.y(), s * local.x() + c * local.y());
 }
 
-Eigen::Vector2d Building::toLocal(const Eigen::Vector2d& world) const {
+Eigen::Vector2d CityBuilding::toLocal(const Eigen::Vector2d& world) const {
   const double c = std::cos(angle), s = std::sin(angle);
   const Eigen::Vector2d d = world - origin;
   return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
 }
 
-int Building::cellAt(const Eigen::Vector2d& local) const {
+int CityBuilding::cellAt(const Eigen::Vector2d& local) const {
   if (local.x() < xs.front() || local.x() >= xs.back() || local.y() < ys.front() || local.y() >= ys.back())
     return -1;
   int i = 0, j = 0;
@@ -75,9 +75,9 @@ int Building::cellAt(const Eigen::Vector2d& local) const {
   return cellInside(i, j) ? j * nx() + i : -1;
 }
 
-bool Building::containsLocal(const Eigen::Vector2d& local) const { return cellAt(local) >= 0; }
+bool CityBuilding::containsLocal(const Eigen::Vector2d& local) const { return cellAt(local) >= 0; }
 
-std::vector<std::vector<Eigen::Vector2d>> Building::footprintRings() const {
+std::vector<std::vector<Eigen::Vector2d>> CityBuilding::footprintRings() const {
   // Boundary edges of the inside cells, each directed with the inside on its left; vertices are
   // grid corners (i, j), so loops are traced exactly.
   using Corner = std::pair<int, int>;
@@ -123,7 +123,7 @@ std::vector<std::vector<Eigen::Vector2d>> Building::footprintRings() const {
   return outer;
 }
 
-double Building::footprintArea() const {
+double CityBuilding::footprintArea() const {
   double area = 0.0;
   for (int j = 0; j < ny(); ++j)
     for (int i = 0; i < nx(); ++i)
@@ -131,7 +131,7 @@ double Building::footprintArea() const {
   return area;
 }
 
-double Building::distanceToOutline(const Eigen::Vector2d& local) const {
+double CityBuilding::distanceToOutline(const Eigen::Vector2d& local) const {
   double best = std::numeric_limits<double>::infinity();
   for (int j = 0; j < ny(); ++j)
     for (int i = 0; i < nx(); ++i) {
@@ -146,7 +146,7 @@ double Building::distanceToOutline(const Eigen::Vector2d& local) const {
   return best;
 }
 
-double Building::roofArea() const {
+double CityBuilding::roofArea() const {
   const double area = footprintArea();
   if (roof_shape == RoofShape::Flat) return area;
   const double span = ridge_along_x ? ys.back() - ys.front() : xs.back() - xs.front();
@@ -154,7 +154,7 @@ double Building::roofArea() const {
   return area * std::hypot(span / 2, rise) / (span / 2);
 }
 
-double Building::roofZMax() const {
+double CityBuilding::roofZMax() const {
   double z = -std::numeric_limits<double>::infinity();
   for (int j = 0; j < ny(); ++j)
     for (int i = 0; i < nx(); ++i)
@@ -164,7 +164,7 @@ double Building::roofZMax() const {
   return z;
 }
 
-double Building::eaveZ() const {
+double CityBuilding::eaveZ() const {
   double z = std::numeric_limits<double>::infinity();
   for (int j = 0; j < ny(); ++j)
     for (int i = 0; i < nx(); ++i)
@@ -172,7 +172,7 @@ double Building::eaveZ() const {
   return z;
 }
 
-double Building::volume() const {
+double CityBuilding::volume() const {
   double volume = 0.0;
   for (int j = 0; j < ny(); ++j)
     for (int i = 0; i < nx(); ++i)
@@ -189,7 +189,7 @@ double Building::volume() const {
   return volume;
 }
 
-std::string Building::roofType() const {
+std::string CityBuilding::roofType() const {
   if (roof_shape != RoofShape::Flat) return "slanted";
   double low = std::numeric_limits<double>::infinity(), high = -low;
   for (int j = 0; j < ny(); ++j)
@@ -245,7 +245,7 @@ GroundPoint City::groundAt(double x, double y) const {
   return point;
 }
 
-const Building* City::building(std::uint32_t id) const {
+const CityBuilding* City::building(std::uint32_t id) const {
   if (id == 0 || id > buildings.size()) return nullptr;
   return &buildings[id - 1];
 }

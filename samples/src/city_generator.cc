@@ -204,7 +204,7 @@ class CityBuilder {
       if (inside[static_cast<std::size_t>(cell)])
         heights[static_cast<std::size_t>(cell)] = std::min(top, base_height + rng.uniform(6, 18));
     }
-    Building building = makeBuilding(lot.center(), quarter_turns, xs, ys, inside, heights);
+    CityBuilding building = makeBuilding(lot.center(), quarter_turns, xs, ys, inside, heights);
     building.grey_roof = central || rng.bernoulli(0.65);
     building.roof_albedo = flatRoofColour(rng, building.grey_roof);
     building.wall_albedo = facadeColour(rng);
@@ -240,7 +240,7 @@ class CityBuilder {
         const bool gable = rng.bernoulli(0.5);
         const double top = preset_.max_building_height - 6;
         const double eave = rng.uniform(6, gable ? std::min(18.0, top) : std::min(24.0, top));
-        Building building = makeBuilding(centre, 0, {-hx, hx}, {-hy, hy}, {1}, {eave});
+        CityBuilding building = makeBuilding(centre, 0, {-hx, hx}, {-hy, hy}, {1}, {eave});
         building.wall_albedo = facadeColour(rng);
         if (gable) {
           building.ridge_along_x = along_u;
@@ -272,7 +272,7 @@ class CityBuilder {
         const Eigen::Vector2d centre = plot.center() + Eigen::Vector2d(rng.uniform(-0.4, 0.4) * slack.x(),
                                                                        rng.uniform(-0.4, 0.4) * slack.y());
         const double eave = rng.uniform(4.0, 8.5);
-        Building building = makeBuilding(centre, 0, {-w / 2, w / 2}, {-d / 2, d / 2}, {1}, {eave});
+        CityBuilding building = makeBuilding(centre, 0, {-w / 2, w / 2}, {-d / 2, d / 2}, {1}, {eave});
         building.wall_albedo = facadeColour(rng);
         const double r = rng.uniform();
         if (r < 0.75) {
@@ -291,7 +291,7 @@ class CityBuilder {
   void fillPark(KeyedRandom& rng, const Lot& lot) {
     if (rng.bernoulli(0.4)) {
       const double w = rng.uniform(8, 12), d = rng.uniform(6, 10);
-      Building pavilion = makeBuilding(lot.center(), 0, {-w / 2, w / 2}, {-d / 2, d / 2}, {1}, {rng.uniform(4.0, 5.5)});
+      CityBuilding pavilion = makeBuilding(lot.center(), 0, {-w / 2, w / 2}, {-d / 2, d / 2}, {1}, {rng.uniform(4.0, 5.5)});
       pavilion.roof_albedo = flatRoofColour(rng, false);
       pavilion.wall_albedo = facadeColour(rng);
       addBuilding(std::move(pavilion));
@@ -304,7 +304,7 @@ class CityBuilder {
     const double w = std::clamp(rng.uniform(20, 40), 10.0, room.x()), d = std::clamp(rng.uniform(18, 34), 10.0, room.y());
     if (room.minCoeff() >= 10) {
       const double top = preset_.max_building_height - 4;
-      Building building = makeBuilding(lot.center(), rng.uniformInt(0, 1), {-w / 2, w / 2}, {-d / 2, d / 2}, {1},
+      CityBuilding building = makeBuilding(lot.center(), rng.uniformInt(0, 1), {-w / 2, w / 2}, {-d / 2, d / 2}, {1},
                                        {rng.uniform(8, std::min(30.0, top))});
       building.grey_roof = rng.bernoulli(0.3);
       building.roof_albedo = flatRoofColour(rng, building.grey_roof);
@@ -318,9 +318,9 @@ class CityBuilder {
   // Buildings ------------------------------------------------------------------------------------
 
   // A building centred at a grid point; local axes turned by quarter_turns·90° from the grid's.
-  Building makeBuilding(const Eigen::Vector2d& grid_centre, int quarter_turns, std::vector<double> xs,
+  CityBuilding makeBuilding(const Eigen::Vector2d& grid_centre, int quarter_turns, std::vector<double> xs,
                         std::vector<double> ys, std::vector<std::uint8_t> inside, std::vector<double> heights) {
-    Building building;
+    CityBuilding building;
     building.origin = city_.streets.toEnu(grid_centre);
     building.angle = city_.streets.angle + quarter_turns * M_PI / 2;
     building.xs = std::move(xs);
@@ -336,7 +336,7 @@ class CityBuilder {
     return building;
   }
 
-  void setPitchedRoof(Building& building, RoofShape shape, double pitch) {
+  void setPitchedRoof(CityBuilding& building, RoofShape shape, double pitch) {
     const double span = building.ridge_along_x ? building.ys.back() - building.ys.front()
                                                : building.xs.back() - building.xs.front();
     building.roof_shape = shape;
@@ -345,7 +345,7 @@ class CityBuilder {
     if (building.ridge_z > cap) building.ridge_z = cap;
   }
 
-  void addRooftopStructures(KeyedRandom& rng, Building& building, int count) {
+  void addRooftopStructures(KeyedRandom& rng, CityBuilding& building, int count) {
     for (int attempt = 0; attempt < 12 * count && static_cast<int>(building.structures.size()) < count; ++attempt) {
       const int i = rng.uniformInt(0, building.nx() - 1), j = rng.uniformInt(0, building.ny() - 1);
       if (!building.cellInside(i, j)) continue;
@@ -368,7 +368,7 @@ class CityBuilder {
     }
   }
 
-  void addBuilding(Building building) {
+  void addBuilding(CityBuilding building) {
     if (city_.buildings.size() >= kMaxBuildings) return;
     building.id = static_cast<std::uint32_t>(city_.buildings.size() + 1);
     block_buildings_.push_back(building.id);
@@ -379,7 +379,7 @@ class CityBuilder {
 
   bool clearOfBuildings(const Eigen::Vector2d& enu, double radius) const {
     for (std::uint32_t id : block_buildings_) {
-      const Building& b = city_.buildings[id - 1];
+      const CityBuilding& b = city_.buildings[id - 1];
       const Eigen::Vector2d local = b.toLocal(enu);
       if (b.containsLocal(local) || b.distanceToOutline(local) < radius + 0.5) return false;
     }

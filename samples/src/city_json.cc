@@ -103,9 +103,9 @@ void requireIncreasing(const FieldReader& reader, const std::vector<double>& val
     if (!(values[k] > values[k - 1])) reader.fail("\"" + key + "\" must be strictly increasing");
 }
 
-Building readBuilding(const json& object, std::size_t index, const std::string& source) {
+CityBuilding readBuilding(const json& object, std::size_t index, const std::string& source) {
   const FieldReader r(object, "buildings[" + std::to_string(index) + "]", source);
-  Building b;
+  CityBuilding b;
   b.id = static_cast<std::uint32_t>(r.unsignedInteger("id"));
   if (b.id != index + 1) r.fail("has id " + std::to_string(b.id) + ", expected " + std::to_string(index + 1));
   b.origin = r.vector2("origin");
@@ -169,7 +169,7 @@ json cityToJson(const City& city) {
   streets["block_surface"] = surfaces;
 
   json buildings = json::array();
-  for (const Building& b : city.buildings) {
+  for (const CityBuilding& b : city.buildings) {
     json structures = json::array();
     for (const auto& s : b.structures)
       structures.push_back({{"center", vectorJson(s.center)},

@@ -67,7 +67,7 @@ void addBox(TriangleMesh& mesh, const Eigen::Vector2d& centre, double heading, d
                {corners[2].x(), corners[2].y(), z1}, {corners[3].x(), corners[3].y(), z1}, top);
 }
 
-void addBuilding(TriangleMesh& mesh, const Building& b) {
+void addBuilding(TriangleMesh& mesh, const CityBuilding& b) {
   const auto id = static_cast<std::uint16_t>(b.id);
   const TriangleTag roof{synth_class::kBuilding, SurfaceKind::Roof, id, 0};
   const TriangleTag wall{synth_class::kBuilding, SurfaceKind::Wall, id, 0};
@@ -182,7 +182,7 @@ TriangleMesh buildCityMesh(const City& city) {
   auto ground = [&](double x, double y) { return Vec3(x, y, city.terrain.height(x, y)); };
   mesh.addQuad(ground(-h, -h), ground(h, -h), ground(h, h), ground(-h, h),
                {synth_class::kGround, SurfaceKind::Ground, 0, 0});
-  for (const Building& b : city.buildings) addBuilding(mesh, b);
+  for (const CityBuilding& b : city.buildings) addBuilding(mesh, b);
   const Icosphere sphere = makeIcosphere(2);
   for (const Tree& t : city.trees) addTree(mesh, t, sphere, city.seed);
   for (const Car& c : city.cars) addCar(mesh, c);

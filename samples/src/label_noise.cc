@@ -226,7 +226,7 @@ std::uint64_t cameraNoiseKey(const std::string& name, int width, int height, dou
   return hashBytes(values.data(), values.size() * sizeof(std::int64_t), hashString(name));
 }
 
-std::map<std::uint16_t, double> visibleRoofFractions(const ViewTruth& truth) {
+std::map<std::uint16_t, double> visibleRoofFractions(const CityViewTruth& truth) {
   std::map<std::uint16_t, double> fractions;
   const double total = static_cast<double>(truth.buildings.total());
   for (int y = 0; y < truth.buildings.rows; ++y)
@@ -237,7 +237,7 @@ std::map<std::uint16_t, double> visibleRoofFractions(const ViewTruth& truth) {
   return fractions;
 }
 
-cv::Mat1b simulateSemanticLabels(const ViewTruth& truth, const std::vector<std::uint8_t>& grey_flat_roof,
+cv::Mat1b simulateSemanticLabels(const CityViewTruth& truth, const std::vector<std::uint8_t>& grey_flat_roof,
                                  const LabelNoiseModel& model, std::uint64_t seed, std::uint64_t camera_key) {
   const int width = truth.classes.cols, height = truth.classes.rows;
   const std::uint64_t view_key = hashKey(seed, RandomStream::SemanticNoise, {camera_key});
@@ -312,7 +312,7 @@ cv::Mat1b simulateSemanticLabels(const ViewTruth& truth, const std::vector<std::
   return jitterBorders(labels, model.border_jitter_px, view_key);
 }
 
-cv::Mat1w simulateSamMasks(const ViewTruth& truth, const LabelNoiseModel& model, std::uint64_t seed,
+cv::Mat1w simulateSamMasks(const CityViewTruth& truth, const LabelNoiseModel& model, std::uint64_t seed,
                            std::uint64_t camera_key) {
   const int width = truth.classes.cols, height = truth.classes.rows;
   const std::uint64_t view_key = hashKey(seed, RandomStream::SamMasks, {camera_key});

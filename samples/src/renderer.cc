@@ -70,7 +70,7 @@ Eigen::Vector3f CityRenderer::shade(const Sample& sample) const {
   return shadePoint(albedo, p.normal, sun_, sunlit);
 }
 
-void CityRenderer::traceRows(const TraceCamera& camera, const RayTable& rays, ViewTruth& truth, cv::Mat3b* rgb) const {
+void CityRenderer::traceRows(const TraceCamera& camera, const RayTable& rays, CityViewTruth& truth, cv::Mat3b* rgb) const {
   const int width = camera.intrinsics.width, height = camera.intrinsics.height;
   if (rays.width() != width || rays.height() != height) throw Error("internal: ray table of another camera size");
   truth.depth.create(height, width);
@@ -101,14 +101,14 @@ void CityRenderer::traceRows(const TraceCamera& camera, const RayTable& rays, Vi
   });
 }
 
-ViewTruth CityRenderer::traceTruth(const TraceCamera& camera, const RayTable& rays) const {
-  ViewTruth truth;
+CityViewTruth CityRenderer::traceTruth(const TraceCamera& camera, const RayTable& rays) const {
+  CityViewTruth truth;
   traceRows(camera, rays, truth, nullptr);
   return truth;
 }
 
-RenderedView CityRenderer::render(const TraceCamera& camera, const RayTable& rays) const {
-  RenderedView view;
+CityRendering CityRenderer::render(const TraceCamera& camera, const RayTable& rays) const {
+  CityRendering view;
   traceRows(camera, rays, view.truth, &view.rgb);
   return view;
 }

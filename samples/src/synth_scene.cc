@@ -48,7 +48,7 @@ Georeference makeGeoreference(const GeodeticPoint& origin, const Similarity3& mo
 
 std::vector<std::uint8_t> greyFlatRoofs(const City& city) {
   std::vector<std::uint8_t> grey(city.buildings.size() + 1, 0);
-  for (const Building& b : city.buildings) grey[b.id] = b.grey_roof && b.roof_shape == RoofShape::Flat;
+  for (const CityBuilding& b : city.buildings) grey[b.id] = b.grey_roof && b.roof_shape == RoofShape::Flat;
   return grey;
 }
 
@@ -201,7 +201,7 @@ SynthSummary generateSyntheticScene(const SynthOptions& options) {
         const SurveyImage& image = survey.images[k];
         const TraceCamera camera = survey.traceCamera(image);
         const RayTable& rays = *tables[static_cast<std::size_t>(image.rig_camera)];
-        RenderedView rendered = renderer.render(camera, rays);
+        CityRendering rendered = renderer.render(camera, rays);
         const std::string stem = stemOf(image.name);
         const std::uint64_t key = model_views[k].noise_key;
         const cv::Mat1b semantic = simulateSemanticLabels(rendered.truth, grey_flat, noise, options.seed, key);

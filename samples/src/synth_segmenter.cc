@@ -66,7 +66,7 @@ std::size_t runSyntheticSegmenter(const fs::path& scene, const fs::path& in, con
   requireDirectory(out);
 
   std::vector<std::uint8_t> grey_flat(city.buildings.size() + 1, 0);
-  for (const Building& b : city.buildings) grey_flat[b.id] = b.grey_roof && b.roof_shape == RoofShape::Flat;
+  for (const CityBuilding& b : city.buildings) grey_flat[b.id] = b.grey_roof && b.roof_shape == RoofShape::Flat;
   const CityRenderer renderer(city);
   Progress progress("synth-segment", cameras.size(), "images");
   tbb::parallel_for(std::size_t{0}, cameras.size(), [&](std::size_t k) {
@@ -75,7 +75,7 @@ std::size_t runSyntheticSegmenter(const fs::path& scene, const fs::path& in, con
     camera.intrinsics = Camera::pinhole(1, c.width, c.height, c.fx, c.fy, c.cx, c.cy);
     modelPoseToEnu(geo.modelToEnuTransform(), CameraPose{c.rotation, c.translation}, camera.rotation, camera.center);
     const RayTable rays(camera.intrinsics, 1);
-    const ViewTruth truth = renderer.traceTruth(camera, rays);
+    const CityViewTruth truth = renderer.traceTruth(camera, rays);
     const std::uint64_t key = cameraNoiseKey(c.name, c.width, c.height, c.fx, c.fy, c.cx, c.cy, c.rotation, c.translation);
     const cv::Mat1b labels = simulateSemanticLabels(truth, grey_flat, noise, city.seed, key);
     const fs::path destination = out / (labelStem(c.name) + ".png");

@@ -3,6 +3,8 @@
 #include <iostream>
 #include <memory>
 
+#include "aerial_lift/bench/export_benchmark.h"
+#include "aerial_lift/bench/query_benchmark.h"
 #include "aerial_lift/bench/train_benchmark.h"
 #include "command.h"
 
@@ -29,6 +31,48 @@ void printTrainBenchmark(const nlohmann::json& r) {
   std::printf("  final test PSNR         %.2f dB\n", r["final_test_psnr"].get<double>());
 }
 
+void printExportBenchmark(const nlohmann::json& r) {
+  std::printf("export benchmark (%llu labelled points, %s, %d threads)\n", r["points"].get<unsigned long long>(),
+              r["crs"].get<std::string>().c_str(), r["threads"].get<int>());
+  if (r.contains("query"))
+    std::printf("  %-14s %12.0f points/s  (%llu points of %s, target >= 1 M/s)\n", "query",
+                r["query"]["points_per_second"].get<double>(), r["query"]["points"].get<unsigned long long>(),
+                r["query"]["run"].get<std::string>().c_str());
+  for (const char* stage : {"enu_to_utm", "las", "ply", "pipeline_las", "draco"}) {
+    const auto& s = r["stages"][stage];
+    std::printf("  %-14s %12.0f points/s", stage, s["points_per_second"].get<double>());
+    if (s.contains("bytes_per_point")) std::printf("  %6.1f bytes/point", s["bytes_per_point"].get<double>());
+    if (s.contains("target_points_per_second"))
+      std::printf("  (target >= %.0f M/s)", s["target_points_per_second"].get<double>() / 1e6);
+    std::printf("\n");
+  }
+  std::printf("  %-14s %12.0f MB\n", "peak RSS", r["peak_rss_mb"].get<double>());
+}
+
+void setupExportBench(CLI::App& bench) {
+  auto options = std::make_shared<ExportBenchmarkOptions>();
+  auto run = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  CLI::App* command = bench.add_subcommand("export", "Query and LAS/PLY/Draco writing speed on a large labelled cloud");
+  command->add_option("--points", options->points, "Points of the cloud (default 10 M)");
+  command->add_option("--chunk", options->chunk_points, "Points per chunk");
+  command->add_option("--folder", options->folder, "Where the files are written (default: the temp folder)");
+  command->add_option("--run", *run, "Also time the query of this trained run's fields over as many points");
+  command->add_flag("--json", *json, "Print JSON");
+  command->callback([options, run, json] {
+    nlohmann::json result = runExportBenchmark(*options);
+    if (!run->empty()) {
+      result["query"] = runQueryBenchmark({*run, options->points});
+      result["query"]["run"] = *run;
+      result["peak_rss_mb"] = result["query"]["peak_rss_mb"];
+    }
+    if (*json)
+      std::cout << result.dump(2) << "\n";
+    else
+      printExportBenchmark(result);
+  });
+}
+
 void setupBench(CLI::App& app, const GlobalOptions&) {
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks (print figures)");
   bench->require_subcommand(1);
@@ -48,6 +92,7 @@ void setupBench(CLI::App& app, const GlobalOptions&) {
     else
       printTrainBenchmark(result);
   });
+  setupExportBench(*bench);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "aerial_lift/eval/scene_evaluation.h"
+#include "aerial_lift/core/json_file.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/scene/scene.h"
 #include "command.h"
@@ -69,6 +70,26 @@ void printText(const nlohmann::json& r) {
     if (f.contains("semantic")) printSemantic("semantic field", f["semantic"]);
     if (f.contains("instance_pq")) printPanoptic("instance field", f["instance_pq"]);
   }
+  if (r.contains("grouped_labels"))
+    for (const auto& [name, figures] : r["grouped_labels"].items())
+      printPanoptic(("grouped masks (" + name + "), test views").c_str(), figures);
+  if (r.contains("points")) {
+    std::printf("labelled dense points (query)\n");
+    printSemantic("3-D semantic", r["points"]["semantic"]);
+    printPanoptic("3-D building instances", r["points"]["building_pq"]);
+  }
+  if (r.contains("buildings")) {
+    const auto& b = r["buildings"];
+    std::printf("buildings (analyse) against gt/buildings.geojson, survey area\n");
+    std::printf("  %-34s %d of %d (%d in the inventory)\n", "matched by their points", b["matched"].get<int>(),
+                b["true_buildings_in_survey_area"].get<int>(), b["inventory_buildings"].get<int>());
+    std::printf("  %-34s median %s  mean %s\n", "footprint IoU", figure(b["median_footprint_iou"]).c_str(),
+                figure(b["mean_footprint_iou"]).c_str());
+    std::printf("  %-34s median %s  mean %s\n", "|height error|", figure(b["median_abs_height_error_m"], " m").c_str(),
+                figure(b["mean_abs_height_error_m"], " m").c_str());
+    std::printf("  %-34s area %s  volume %s\n", "median |error|", figure(b["median_abs_area_error_pct"], " %").c_str(),
+                figure(b["median_abs_volume_error_pct"], " %").c_str());
+  }
 }
 
 void setupEval(CLI::App& app, const GlobalOptions&) {
@@ -82,6 +103,7 @@ void setupEval(CLI::App& app, const GlobalOptions&) {
     std::unique_ptr<Run> run;
     if (!o->run.empty()) run = std::make_unique<Run>(Run::open(o->run));
     const nlohmann::json result = evaluateScene(scene, run.get());
+    if (run) writeJsonFile(run->evalPath(), result);  // the report shows these figures
     if (o->json)
       std::cout << result.dump(2) << "\n";
     else

@@ -47,12 +47,7 @@ void setupFuse(CLI::App& app, const GlobalOptions&) {
   command->callback([o] {
     parseAltitudeOffset(o->altitude_offset, o->fusion);
     const Scene scene = Scene::open(o->scene, {false});
-    if (o->fusion.segmenter.empty()) {
-      if (!std::filesystem::exists(scene.root() / "gt" / "city.json"))
-        throw Error("--segmenter is required for a real scene (see the segmenter protocol in the README)");
-      o->fusion.segmenter = "'" + selfExecutable() + "' --quiet synth-segment --scene '" +
-                            std::filesystem::absolute(scene.root()).string() + "' {in} {out}";
-    }
+    if (o->fusion.segmenter.empty()) o->fusion.segmenter = syntheticSegmenter(o->scene);
     Run run = Run::open(o->run);
     fuseSemanticLabels(scene, run, o->fusion);
   });

@@ -8,4 +8,8 @@ namespace aerial_lift::cli {
 
 std::string selfExecutable();
 
+// The segmenter command of a synthetic scene: this executable's synth-segment on `scene`. Error
+// when the scene is not synthetic (real scenes need --segmenter).
+std::string syntheticSegmenter(const std::string& scene);
+
 }  // namespace aerial_lift::cli

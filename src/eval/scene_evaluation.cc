@@ -4,17 +4,22 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <opencv2/imgproc.hpp>
 
+#include "aerial_lift/analytics/inventory_io.h"
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/image_io.h"
 #include "aerial_lift/core/progress.h"
+#include "aerial_lift/eval/building_errors.h"
 #include "aerial_lift/eval/confusion_matrix.h"
 #include "aerial_lift/eval/image_metrics.h"
 #include "aerial_lift/eval/panoptic_quality.h"
+#include "aerial_lift/eval/true_buildings.h"
 #include "aerial_lift/field/field_renderer.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/field/trained_fields.h"
+#include "aerial_lift/lift/labelled_points.h"
 #include "aerial_lift/pointcloud/ply_reader.h"
 #include "aerial_lift/scene/depth_map.h"
 #include "aerial_lift/scene/scene.h"
@@ -73,12 +78,17 @@ void addBuildingSegments(SegmentOverlap& overlap, const cv::Mat& predicted_ids, 
   overlap.add(predicted_ids, truth.instance, &valid);
 }
 
+// Per-view instance ids made unique across views (ids are local to a view).
+void tagWithView(cv::Mat1i& ids, const View& view) {
+  const int tag = static_cast<int>(view.index + 1) << 16;
+  for (int& id : ids)
+    if (id > 0) id |= tag;
+}
+
 // 2-D labels of every view against the truth: the scene's raw labels, or the fused ones of a run.
-nlohmann::json evaluateLabels(const Scene& scene, const std::function<cv::Mat1b(const View&)>& labels_of,
-                              bool with_sam) {
+nlohmann::json evaluateLabels(const Scene& scene, const std::function<cv::Mat1b(const View&)>& labels_of) {
   const ClassTable& classes = scene.classes();
   ConfusionMatrix test_matrix(classes.count()), all_matrix(classes.count());
-  SegmentOverlap sam(TrueZero::background);
   Progress progress("eval 2-D labels", scene.views().size(), "views");
   int views_with_labels = 0;
   for (const View& view : scene.views()) {
@@ -88,23 +98,33 @@ nlohmann::json evaluateLabels(const Scene& scene, const std::function<cv::Mat1b(
     ++views_with_labels;
     const ViewTruth truth = loadTruth(scene, view);
     all_matrix.add(labels, truth.semantic);
-    if (!view.test) continue;
-    test_matrix.add(labels, truth.semantic);
-    if (!with_sam) continue;
-    // Raw SAM masks as instances: ids made unique per view, kept where the raw labels say building.
-    cv::Mat1i ids;
-    scene.loadSamMasks(view).toIdMap().convertTo(ids, CV_32S);
-    ids.setTo(0, labels != classes.building());
-    const int tag = static_cast<int>(view.index + 1) << 16;
-    for (int& id : ids)
-      if (id > 0) id |= tag;
-    addBuildingSegments(sam, ids, truth);
+    if (view.test) test_matrix.add(labels, truth.semantic);
   }
   if (views_with_labels == 0) return nullptr;
-  nlohmann::json out = {{"semantic_test_views", semanticFigures(test_matrix, classes)},
-                        {"semantic_all_views", semanticFigures(all_matrix, classes)}};
-  if (with_sam) out["sam_pq_test_views"] = panopticFigures(sam);
-  return out;
+  return {{"semantic_test_views", semanticFigures(test_matrix, classes)},
+          {"semantic_all_views", semanticFigures(all_matrix, classes)}};
+}
+
+// 2-D building instance masks (ids local to each view, 0 = none) of the test views against the
+// true building ids: the raw SAM masks where the raw labels say building, or grouped masks.
+nlohmann::json evaluateInstanceLabels(const Scene& scene, const std::function<cv::Mat1i(const View&)>& ids_of) {
+  SegmentOverlap overlap(TrueZero::background);
+  const auto views = scene.testViews();
+  Progress progress("eval 2-D instances", views.size(), "views");
+  for (const View* view : views) {
+    cv::Mat1i ids = ids_of(*view);
+    tagWithView(ids, *view);
+    addBuildingSegments(overlap, ids, loadTruth(scene, *view));
+    progress.advance();
+  }
+  return panopticFigures(overlap);
+}
+
+cv::Mat1i rawSamBuildingMasks(const Scene& scene, const View& view) {
+  cv::Mat1i ids;
+  scene.loadSamMasks(view).toIdMap().convertTo(ids, CV_32S);
+  ids.setTo(0, scene.loadSemantic(view) != scene.classes().building());
+  return ids;
 }
 
 double median(std::vector<double> values) {
@@ -171,20 +191,119 @@ nlohmann::json evaluateFields(const Scene& scene, const Run& run) {
   return out;
 }
 
+// The labelled dense points against gt/points.ply (same order): 3-D mIoU and PQ^scene of the
+// building ids over the points, and the (predicted, true) building matches by point overlap.
+struct PointEvaluation {
+  nlohmann::json figures;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> matches;
+};
+
+PointEvaluation evaluatePoints(const Scene& scene, const fs::path& labelled_path) {
+  const fs::path truth_path = scene.root() / "gt" / "points.ply";
+  PlyReader labelled(labelled_path), truth(truth_path);
+  if (labelled.count() != truth.count())
+    throw fileError(labelled_path, "holds " + std::to_string(labelled.count()) + " points but " + truth_path.string() +
+                                       " " + std::to_string(truth.count()) + ": query labels the scene's dense points");
+  const ClassTable& classes = scene.classes();
+  ConfusionMatrix semantic(classes.count());
+  SegmentOverlap buildings(TrueZero::background);
+  std::vector<std::uint32_t> predicted_ids, true_ids;
+  PointChunk p, t;
+  Progress progress("eval points", labelled.count(), "points");
+  while (labelled.read(1 << 18, p)) {
+    if (!truth.read(p.size(), t) || t.size() != p.size() || p.classes.empty() || p.building_ids.empty())
+      throw fileError(labelled_path, "does not carry class and building_id for every point of the truth");
+    semantic.add(p.classes.data(), t.classes.data(), p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (t.classes[i] == classes.unlabelled()) continue;
+      predicted_ids.push_back(p.building_ids[i]);
+      true_ids.push_back(t.building_ids[i]);
+    }
+    progress.advance(p.size());
+  }
+  buildings.add(predicted_ids.data(), true_ids.data(), predicted_ids.size());
+  return {{{"semantic", semanticFigures(semantic, classes)}, {"building_pq", panopticFigures(buildings)}},
+          matchByOverlap(predicted_ids, true_ids)};
+}
+
+BuildingFacts factsOf(const Building& b) {
+  return {b.id, b.footprint, b.ground_z, b.roof_z_max, b.height, b.footprint_area_m2};
+}
+
+// The run's building inventory against gt/buildings.geojson, over the true buildings of the survey
+// area; buildings are matched by their points (IoU > 0.5).
+nlohmann::json evaluateBuildings(const Scene& scene, const BuildingInventory& inventory,
+                                 const std::vector<std::pair<std::uint32_t, std::uint32_t>>& point_matches) {
+  const auto all_truth = readTrueBuildings(scene.root() / "gt" / "buildings.geojson", scene.georeference());
+  std::map<std::uint32_t, const TrueBuilding*> truth_by_id;
+  std::vector<BuildingFacts> truth, predicted;
+  for (const TrueBuilding& t : all_truth) {
+    if (!t.in_survey_area) continue;
+    truth_by_id[t.id] = &t;
+    truth.push_back({t.id, t.footprint, t.ground_z, t.roof_z_max, t.height, t.footprint_area_m2});
+  }
+  std::map<std::uint32_t, const Building*> predicted_by_id;
+  for (const Building& b : inventory.buildings) {
+    predicted_by_id[b.id] = &b;
+    predicted.push_back(factsOf(b));
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> matches;
+  std::vector<double> volume_errors;
+  for (const auto& [predicted_id, true_id] : point_matches) {
+    const auto t = truth_by_id.find(true_id);
+    const auto b = predicted_by_id.find(predicted_id);
+    if (t == truth_by_id.end() || b == predicted_by_id.end()) continue;
+    matches.emplace_back(predicted_id, true_id);
+    if (t->second->volume_m3 > 0)
+      volume_errors.push_back(100.0 * std::abs(b->second->volume_m3 - t->second->volume_m3) / t->second->volume_m3);
+  }
+  const BuildingErrorSummary summary = compareBuildings(truth, predicted, matches);
+  return {{"true_buildings_in_survey_area", summary.true_count},
+          {"inventory_buildings", summary.predicted_count},
+          {"matched", summary.matched_count},
+          {"matched_pct", 100.0 * summary.matched_fraction},
+          {"median_footprint_iou", summary.median_footprint_iou},
+          {"mean_footprint_iou", summary.mean_footprint_iou},
+          {"median_abs_height_error_m", summary.median_abs_height_error_m},
+          {"mean_abs_height_error_m", summary.mean_abs_height_error_m},
+          {"median_abs_area_error_pct", summary.median_abs_area_error_pct},
+          {"median_abs_volume_error_pct", median(volume_errors)}};
+}
+
 }  // namespace
 
 nlohmann::json evaluateScene(const Scene& scene, const Run* run) {
   if (!fs::is_directory(scene.root() / "gt"))
     throw fileError(scene.root() / "gt", "not found: eval needs the ground truth of a synthetic scene");
   nlohmann::json out = {{"scene", scene.root().string()}};
-  out["raw_labels"] = evaluateLabels(scene, [&](const View& v) { return scene.loadSemantic(v); }, true);
-  if (run && run->stageDone("fusion")) {
+  out["raw_labels"] = evaluateLabels(scene, [&](const View& v) { return scene.loadSemantic(v); });
+  if (!out["raw_labels"].is_null())
+    out["raw_labels"]["sam_pq_test_views"] =
+        evaluateInstanceLabels(scene, [&](const View& v) { return rawSamBuildingMasks(scene, v); });
+  if (!run) return out;
+  if (run->stageDone("fusion")) {
     const fs::path folder = run->labelsFolder("fused");
     out["fused_labels"] = evaluateLabels(
-        scene, [&](const View& v) { return cv::Mat1b(readSingleChannelImage(folder / (v.stem + ".png"), CV_8U)); },
-        false);
+        scene, [&](const View& v) { return cv::Mat1b(readSingleChannelImage(folder / (v.stem + ".png"), CV_8U)); });
   }
-  if (run && run->stageDone("geometry")) out["fields"] = evaluateFields(scene, *run);
+  // Every grouping output of the run (group --output NAME records stage "group:NAME").
+  for (const auto& [name, record] : run->stages().items()) {
+    if (name.rfind("group:", 0) != 0 || record.value("status", "") != "done") continue;
+    const fs::path folder = run->labelsFolder(name.substr(6));
+    out["grouped_labels"][name.substr(6)] = evaluateInstanceLabels(scene, [&](const View& v) {
+      cv::Mat1i ids;
+      readSingleChannelImage(folder / (v.stem + ".png"), CV_16U).convertTo(ids, CV_32S);
+      return ids;
+    });
+  }
+  if (run->stageDone("geometry")) out["fields"] = evaluateFields(scene, *run);
+  const fs::path labelled = labelledPointsPath(*run);
+  if (fs::exists(labelled) && fs::exists(scene.root() / "gt" / "points.ply")) {
+    PointEvaluation points = evaluatePoints(scene, labelled);
+    out["points"] = std::move(points.figures);
+    if (fs::exists(run->inventoryPath()))
+      out["buildings"] = evaluateBuildings(scene, readInventory(run->inventoryPath()), points.matches);
+  }
   return out;
 }
 

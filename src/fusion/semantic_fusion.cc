@@ -85,6 +85,7 @@ void fuseSemanticLabels(const Scene& scene, Run& run, const FusionOptions& optio
                                 std::to_string(views.size()) + " views");
   fs::create_directories(renderedDepthFolder(run));
   writeDirectoryAtomically(run.labelsFolder("fused"), [&](const fs::path& folder) {
+    Progress rendering("fuse: render near and far views", 2 * views.size(), "views");
     Progress progress("fuse", views.size(), "views");
     for (std::size_t begin = 0; begin < views.size(); begin += options.batch_views) {
       const std::size_t end = std::min(views.size(), begin + options.batch_views);
@@ -97,11 +98,13 @@ void fuseSemanticLabels(const Scene& scene, Run& run, const FusionOptions& optio
         const View& view = views[v];
         near.push_back({&view, &rays.get(*view.camera), renderer.render(view).depth});
         writeRenderedDepth(run, view, near.back().depth);
+        rendering.advance();
         pinholes.push_back(pinholeOf(*view.camera, 2000000 + static_cast<std::uint32_t>(v)));
         far_views.push_back(farView(view, offset, pinholes.back()));
       }
       for (std::size_t k = 0; k < far_views.size(); ++k) {
         const RenderedView rendered = renderer.render(far_views[k]);
+        rendering.advance();
         far.push_back({&far_views[k], &rays.get(pinholes[k]), rendered.depth});
         images.push_back(rendered.rgb);
         SegmenterCamera camera;

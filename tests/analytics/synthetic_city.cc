@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "aerial_lift/core/error.h"
-#include "aerial_lift/core/json_file.h"
 #include "aerial_lift/geometry/polygon_boolean.h"
 #include "aerial_lift/pointcloud/ply_reader.h"
 #include "aerial_lift/scene/scene.h"
@@ -41,46 +40,17 @@ PointChunk truthLabelledPoints(const std::filesystem::path& scene_path) {
   return points;
 }
 
-std::vector<TruthBuilding> truthBuildings(const std::filesystem::path& scene, const Georeference& georeference) {
-  const nlohmann::json collection = readJsonFile(scene / "gt" / "buildings.geojson");
-  std::vector<TruthBuilding> buildings;
-  for (const auto& feature : collection.at("features")) {
-    const auto& properties = feature.at("properties");
-    TruthBuilding b;
-    b.id = properties.at("building_id").get<std::uint32_t>();
-    b.ground_z = properties.at("ground_z").get<double>();
-    b.roof_z_max = properties.at("roof_z_max").get<double>();
-    b.height = properties.at("height").get<double>();
-    b.footprint_area_m2 = properties.at("footprint_area_m2").get<double>();
-    b.volume_m3 = properties.at("volume_m3").get<double>();
-    b.roof_type = properties.at("roof_type").get<std::string>();
-    b.in_survey_area = properties.at("in_survey_area").get<bool>();
-    Polygon polygon;
-    bool outer = true;
-    for (const auto& ring_json : feature.at("geometry").at("coordinates")) {
-      Ring ring;
-      for (const auto& position : ring_json) {
-        const GeodeticPoint g{position.at(1).get<double>(), position.at(0).get<double>(), b.ground_z};
-        ring.points.push_back(georeference.geodeticToEnu(g).head<2>());
-      }
-      ring.points.pop_back();  // RFC 7946 rings repeat their first position
-      (outer ? polygon.outer : polygon.holes.emplace_back()) = std::move(ring);
-      outer = false;
-    }
-    orient(polygon);
-    b.footprint = {polygon};
-    buildings.push_back(std::move(b));
-  }
-  return buildings;
+std::vector<TrueBuilding> truthBuildings(const std::filesystem::path& scene, const Georeference& georeference) {
+  return readTrueBuildings(scene / "gt" / "buildings.geojson", georeference);
 }
 
-CityFigures compareWithTruth(const BuildingInventory& inventory, const std::vector<TruthBuilding>& truth) {
+CityFigures compareWithTruth(const BuildingInventory& inventory, const std::vector<TrueBuilding>& truth) {
   std::map<std::uint32_t, const Building*> by_id;
   for (const Building& b : inventory.buildings) by_id[b.id] = &b;
   CityFigures figures;
   std::vector<double> ious, height_errors, volume_errors;
   std::size_t same_type = 0, with_lod22 = 0;
-  for (const TruthBuilding& t : truth) {
+  for (const TrueBuilding& t : truth) {
     if (!t.in_survey_area) continue;
     ++figures.compared;
     const auto it = by_id.find(t.id);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "aerial_lift/analytics/building.h"
+#include "aerial_lift/eval/true_buildings.h"
 #include "aerial_lift/geo/georeference.h"
 #include "aerial_lift/pointcloud/point_chunk.h"
 
@@ -17,15 +18,8 @@ namespace aerial_lift::testing {
 // dense.ply through Scene (ENU, with normals) with the labels of gt/points.ply (same order).
 PointChunk truthLabelledPoints(const std::filesystem::path& scene);
 
-struct TruthBuilding {
-  std::uint32_t id = 0;
-  MultiPolygon footprint;  // ENU
-  double ground_z = 0.0, roof_z_max = 0.0, height = 0.0, footprint_area_m2 = 0.0, volume_m3 = 0.0;
-  std::string roof_type;
-  bool in_survey_area = false;
-};
-
-std::vector<TruthBuilding> truthBuildings(const std::filesystem::path& scene, const Georeference& georeference);
+// gt/buildings.geojson of the scene (readTrueBuildings).
+std::vector<TrueBuilding> truthBuildings(const std::filesystem::path& scene, const Georeference& georeference);
 
 struct CityFigures {
   std::size_t compared = 0;  // true buildings in the survey area
@@ -37,7 +31,7 @@ struct CityFigures {
   double lod22_share = 0.0;          // share of the found ones with an LoD2.2 mesh
 };
 
-CityFigures compareWithTruth(const BuildingInventory& inventory, const std::vector<TruthBuilding>& truth);
+CityFigures compareWithTruth(const BuildingInventory& inventory, const std::vector<TrueBuilding>& truth);
 std::string describe(const CityFigures& figures);
 
 }  // namespace aerial_lift::testing

@@ -26,8 +26,8 @@ double ringArea(const std::vector<Eigen::Vector2d>& ring) {
 }
 
 // A 30 m × 30 m courtyard building with a 10 m × 10 m hole, turned by 30°.
-Building courtyard() {
-  Building b;
+CityBuilding courtyard() {
+  CityBuilding b;
   b.id = 1;
   b.origin = {100, 50};
   b.angle = M_PI / 6;
@@ -40,8 +40,8 @@ Building courtyard() {
   return b;
 }
 
-TEST(Building, CourtyardHasACounterClockwiseOuterRingAndAClockwiseHole) {
-  const Building b = courtyard();
+TEST(CityBuilding, CourtyardHasACounterClockwiseOuterRingAndAClockwiseHole) {
+  const CityBuilding b = courtyard();
   const auto rings = b.footprintRings();
   ASSERT_EQ(rings.size(), 2u);
   EXPECT_EQ(rings[0].size(), 4u);  // collinear grid corners are dropped
@@ -58,8 +58,8 @@ TEST(Building, CourtyardHasACounterClockwiseOuterRingAndAClockwiseHole) {
   EXPECT_TRUE(b.toLocal(b.toWorld({3, -4})).isApprox(Eigen::Vector2d(3, -4), 1e-12));
 }
 
-TEST(Building, PitchedAndSteppedRoofStatistics) {
-  Building gable;
+TEST(CityBuilding, PitchedAndSteppedRoofStatistics) {
+  CityBuilding gable;
   gable.xs = {0, 20};
   gable.ys = {0, 10};
   gable.inside = {1};
@@ -73,11 +73,11 @@ TEST(Building, PitchedAndSteppedRoofStatistics) {
   EXPECT_NEAR(gable.volume(), 200 * 6 + 10 * 5 * 20 / 2.0, 1e-9);
   EXPECT_NEAR(gable.roofZMax(), 11, 1e-12);
   EXPECT_NEAR(gable.eaveZ(), 6, 1e-12);
-  Building hip = gable;
+  CityBuilding hip = gable;
   hip.roof_shape = RoofShape::Hip;  // ridge 10 m long: a prism of 10 m plus a 10 × 10 pyramid
   EXPECT_NEAR(hip.volume(), 200 * 6 + 10 * 5 * 10 / 2.0 + 100 * 5 / 3.0, 1e-9);
 
-  Building stepped = courtyard();
+  CityBuilding stepped = courtyard();
   stepped.roof_z[0] = 30;
   stepped.structures.push_back({{-10, -10}, {1, 2}, 30, 32.5});
   EXPECT_EQ(stepped.roofType(), "multiple");
@@ -96,7 +96,7 @@ TEST(CityGenerator, HonoursThePresetLimitsAndPutsALargeGreyBuildingInTheCentre) 
     EXPECT_FALSE(city.cars.empty());
     double tallest = 0;
     for (std::size_t k = 0; k < city.buildings.size(); ++k) {
-      const Building& b = city.buildings[k];
+      const CityBuilding& b = city.buildings[k];
       EXPECT_EQ(b.id, k + 1);
       EXPECT_GE(b.roofZMax() - b.ground_z, 4.0);
       EXPECT_LT(b.base_z, b.ground_z);
@@ -104,8 +104,8 @@ TEST(CityGenerator, HonoursThePresetLimitsAndPutsALargeGreyBuildingInTheCentre) 
     }
     EXPECT_LE(tallest, preset.altitude - 60 + 1e-9) << name;
     // The building under the survey centre is large, flat and asphalt-grey.
-    const Building* central = nullptr;
-    for (const Building& b : city.buildings)
+    const CityBuilding* central = nullptr;
+    for (const CityBuilding& b : city.buildings)
       if (b.origin.norm() < 10) central = &b;
     ASSERT_NE(central, nullptr) << name;
     EXPECT_TRUE(central->grey_roof);

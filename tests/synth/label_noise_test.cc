@@ -18,8 +18,8 @@ namespace {
 
 constexpr int kWidth = 200, kHeight = 150;
 
-ViewTruth groundTruth() {
-  ViewTruth t;
+CityViewTruth groundTruth() {
+  CityViewTruth t;
   t.classes = cv::Mat1b(kHeight, kWidth, synth_class::kGround);
   t.buildings = cv::Mat1w::zeros(kHeight, kWidth);
   t.surfaces = cv::Mat1b(kHeight, kWidth, static_cast<std::uint8_t>(SurfaceKind::Road));
@@ -29,7 +29,7 @@ ViewTruth groundTruth() {
   return t;
 }
 
-void addRoof(ViewTruth& t, std::uint16_t id, const cv::Rect& box) {
+void addRoof(CityViewTruth& t, std::uint16_t id, const cv::Rect& box) {
   t.classes(box).setTo(synth_class::kBuilding);
   t.buildings(box).setTo(id);
   t.surfaces(box).setTo(static_cast<std::uint8_t>(SurfaceKind::Roof));
@@ -64,7 +64,7 @@ TEST(LabelNoise, ConfusionProbabilityFollowsTheRoofFraction) {
 
 TEST(LabelNoise, LargeRoofsAreLabelledGroundAndSmallOnesNot) {
   const LabelNoiseModel model;
-  ViewTruth large = groundTruth(), small = groundTruth();
+  CityViewTruth large = groundTruth(), small = groundTruth();
   const cv::Rect big = centredBox(0.30), little = centredBox(0.02);
   addRoof(large, 1, big);
   addRoof(small, 2, little);
@@ -101,7 +101,7 @@ TEST(LabelNoise, LargeRoofsAreLabelledGroundAndSmallOnesNot) {
 
 TEST(LabelNoise, CarsAreMissedFourTimesInTen) {
   const LabelNoiseModel model;
-  ViewTruth t = groundTruth();
+  CityViewTruth t = groundTruth();
   std::vector<cv::Rect> cars;
   for (int k = 0; k < 60; ++k) {
     const cv::Rect box(6 + (k % 10) * 19, 6 + (k / 10) * 24, 8, 5);
@@ -127,7 +127,7 @@ TEST(LabelNoise, CarsAreMissedFourTimesInTen) {
 
 TEST(LabelNoise, TreeCrownsGrowOrShrinkByOneOrTwoPixels) {
   const LabelNoiseModel model;
-  ViewTruth t = groundTruth();
+  CityViewTruth t = groundTruth();
   cv::Mat1b crown = cv::Mat1b::zeros(kHeight, kWidth);
   cv::circle(crown, {100, 75}, 10, 255, cv::FILLED);
   t.classes.setTo(synth_class::kTree, crown);
@@ -158,7 +158,7 @@ TEST(LabelNoise, TreeCrownsGrowOrShrinkByOneOrTwoPixels) {
 
 TEST(LabelNoise, IsIndependentAcrossViewsAndReproducibleForOne) {
   const LabelNoiseModel model;
-  ViewTruth t = groundTruth();
+  CityViewTruth t = groundTruth();
   addRoof(t, 1, centredBox(0.2));
   const std::vector<std::uint8_t> grey{0, 1};
   EXPECT_EQ(cv::countNonZero(simulateSemanticLabels(t, grey, model, 1, keyOf(3)) !=
@@ -189,7 +189,7 @@ std::set<int> idsInside(const cv::Mat1w& masks, const cv::Rect& box) {
 TEST(SamMasks, SplitBuildingsIntoOnePlusAOverFourPercentPieces) {
   const LabelNoiseModel model;
   for (const double a : {0.01, 0.05, 0.1, 0.18, 0.3}) {
-    ViewTruth t = groundTruth();
+    CityViewTruth t = groundTruth();
     const cv::Rect box = centredBox(a);
     addRoof(t, 1, box);
     const double fraction = visibleRoofFractions(t).at(1);
@@ -202,7 +202,7 @@ TEST(SamMasks, SplitBuildingsIntoOnePlusAOverFourPercentPieces) {
 
 TEST(SamMasks, NestRooftopStructuresAndMaskEveryCarTreeAndGroundPatch) {
   const LabelNoiseModel model;
-  ViewTruth t = groundTruth();
+  CityViewTruth t = groundTruth();
   const cv::Rect roof(40, 30, 60, 50), structure(60, 45, 10, 8), car(150, 20, 6, 4), tree(150, 100, 9, 9);
   addRoof(t, 1, roof);
   t.surfaces(structure).setTo(static_cast<std::uint8_t>(SurfaceKind::RoofStructure));
@@ -230,7 +230,7 @@ TEST(SamMasks, NestRooftopStructuresAndMaskEveryCarTreeAndGroundPatch) {
 
 TEST(SamMasks, SometimesMergeTouchingBuildings) {
   const LabelNoiseModel model;
-  ViewTruth t = groundTruth();
+  CityViewTruth t = groundTruth();
   const cv::Rect left(40, 50, 40, 40), right(80, 50, 40, 40);  // touching, a = 0.053 each: 2 pieces
   addRoof(t, 1, left);
   addRoof(t, 2, right);

@@ -16,7 +16,7 @@ namespace {
 City boxCity() {
   City city;
   city.seed = 3;
-  Building b;
+  CityBuilding b;
   b.id = 1;
   b.xs = {-5, 5};
   b.ys = {-5, 5};
@@ -78,7 +78,7 @@ TEST(Renderer, GivesTrueDepthClassesAndIdsForANadirCamera) {
   camera.center = {0, 0, 100};
   camera.rotation << 1, 0, 0, 0, -1, 0, 0, 0, -1;  // looking down, image up = north
   const RayTable rays(camera.intrinsics, 2);
-  const RenderedView view = renderer.render(camera, rays);
+  const CityRendering view = renderer.render(camera, rays);
   // The centre pixels look at the roof, 80 m away; the corners at the ground, 100 m deep.
   EXPECT_NEAR(view.truth.depth(15, 20), 80.0f, 1e-3);
   EXPECT_EQ(view.truth.classes(15, 20), synth_class::kBuilding);

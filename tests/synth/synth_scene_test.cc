@@ -166,7 +166,7 @@ TEST(SynthScene, BuildingsGeoJsonHoldsTrueFootprintsThatGdalReads) {
   int with_holes = 0;
   for (const auto& feature : doc["features"]) {
     const auto& p = feature["properties"];
-    const Building& b = *city.building(p["building_id"].get<std::uint32_t>());
+    const CityBuilding& b = *city.building(p["building_id"].get<std::uint32_t>());
     EXPECT_NEAR(p["height"].get<double>(), p["roof_z_max"].get<double>() - p["ground_z"].get<double>(), 1e-3);
     EXPECT_NEAR(p["footprint_area_m2"].get<double>(), b.footprintArea(), 1e-2);
     // The lon/lat rings enclose the footprint area (shoelace in ENU, holes subtracting).

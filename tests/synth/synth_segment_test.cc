@@ -78,7 +78,7 @@ double meanRoofConfusion(const std::vector<SegmenterCamera>& cameras, const fs::
     TraceCamera camera;
     camera.intrinsics = Camera::pinhole(1, c.width, c.height, c.fx, c.fy, c.cx, c.cy);
     modelPoseToEnu(scene.georeference().modelToEnuTransform(), {c.rotation, c.translation}, camera.rotation, camera.center);
-    const ViewTruth truth = renderer.traceTruth(camera, RayTable(camera.intrinsics, 1));
+    const CityViewTruth truth = renderer.traceTruth(camera, RayTable(camera.intrinsics, 1));
     std::map<int, int> roofs;
     for (int y = 0; y < truth.buildings.rows; ++y)
       for (int x = 0; x < truth.buildings.cols; ++x)

@@ -7,6 +7,10 @@
 //   RUN/run.json
 //   RUN/checkpoints/{geometry,semantic,instance}.ckpt
 //   RUN/labels/fused/<stem>.png, RUN/labels/groups/<stem>.png   (label fusion and grouping)
+//   RUN/depth/<view name>.bin                                      (rendered depth, fusion and grouping)
+//   RUN/points/labelled.ply                                        (query)
+//   RUN/buildings/inventory.json                                   (analyse)
+//   RUN/eval.json                                                  (eval, for the report)
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -33,10 +37,14 @@ class Run {
   // The record of a stage ("geometry", "semantic", "instance"); created empty on first use.
   nlohmann::json& stage(const std::string& name);
   const nlohmann::json* findStage(const std::string& name) const;
+  // Every stage record by name.
+  const nlohmann::json& stages() const { return json_.at("stages"); }
   bool stageDone(const std::string& name) const;
   std::filesystem::path checkpointPath(const std::string& stage) const;
   // RUN/labels/<kind> (the labels folder itself is created with the run).
   std::filesystem::path labelsFolder(const std::string& kind) const { return folder_ / "labels" / kind; }
+  std::filesystem::path inventoryPath() const { return folder_ / "buildings" / "inventory.json"; }
+  std::filesystem::path evalPath() const { return folder_ / "eval.json"; }
 
   void save() const;
 

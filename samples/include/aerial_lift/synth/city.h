@@ -43,7 +43,7 @@ struct RooftopStructure {
 
 // A building: an orthogonal footprint given as cells of a local grid (breakpoints xs × ys, each
 // cell inside or not, with its own roof height), rotated by `angle` and placed at `origin`.
-struct Building {
+struct CityBuilding {
   std::uint32_t id = 0;  // 1..65535, the id of gt/instance maps
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();
   double angle = 0.0;                // local x axis = (cos angle, sin angle) in ENU
@@ -151,12 +151,12 @@ struct City {
   StreetGrid streets;
   Sun sun;
   Eigen::Vector2d survey_min = Eigen::Vector2d::Zero(), survey_max = Eigen::Vector2d::Zero();
-  std::vector<Building> buildings;  // buildings[k].id == k + 1
+  std::vector<CityBuilding> buildings;  // buildings[k].id == k + 1
   std::vector<Tree> trees;          // trees[k].id == k + 1
   std::vector<Car> cars;            // cars[k].id == k + 1
 
   GroundPoint groundAt(double x, double y) const;
-  const Building* building(std::uint32_t id) const;
+  const CityBuilding* building(std::uint32_t id) const;
 };
 
 }  // namespace aerial_lift

@@ -59,12 +59,12 @@ std::uint64_t cameraNoiseKey(const std::string& name, int width, int height, dou
 
 // Fraction of the image covered by each building's visible roof (roof and rooftop-structure
 // pixels), by building id.
-std::map<std::uint16_t, double> visibleRoofFractions(const ViewTruth& truth);
+std::map<std::uint16_t, double> visibleRoofFractions(const CityViewTruth& truth);
 
 // grey_flat_roof[id] != 0 for buildings with a flat roof of asphalt-like albedo (index 0 unused).
-cv::Mat1b simulateSemanticLabels(const ViewTruth& truth, const std::vector<std::uint8_t>& grey_flat_roof,
+cv::Mat1b simulateSemanticLabels(const CityViewTruth& truth, const std::vector<std::uint8_t>& grey_flat_roof,
                                  const LabelNoiseModel& model, std::uint64_t seed, std::uint64_t camera_key);
-cv::Mat1w simulateSamMasks(const ViewTruth& truth, const LabelNoiseModel& model, std::uint64_t seed,
+cv::Mat1w simulateSamMasks(const CityViewTruth& truth, const LabelNoiseModel& model, std::uint64_t seed,
                            std::uint64_t camera_key);
 
 }  // namespace aerial_lift

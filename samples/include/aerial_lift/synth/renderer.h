@@ -43,7 +43,7 @@ class RayTable {
 };
 
 // Ground truth of one view; pixels whose ray escapes have depth 0 and class 0.
-struct ViewTruth {
+struct CityViewTruth {
   cv::Mat1f depth;      // camera-frame z, ENU metres
   cv::Mat1b classes;    // class ids (synth_class)
   cv::Mat1w buildings;  // building ids, 0 = none
@@ -52,9 +52,9 @@ struct ViewTruth {
   cv::Mat3f normals;    // unit ENU normals facing the camera
 };
 
-struct RenderedView {
+struct CityRendering {
   cv::Mat3b rgb;
-  ViewTruth truth;
+  CityViewTruth truth;
 };
 
 class CityRenderer {
@@ -66,15 +66,15 @@ class CityRenderer {
   const RayTracer& tracer() const { return tracer_; }
 
   // Ground truth only (one ray per pixel).
-  ViewTruth traceTruth(const TraceCamera& camera, const RayTable& rays) const;
+  CityViewTruth traceTruth(const TraceCamera& camera, const RayTable& rays) const;
   // Ground truth and the shaded, anti-aliased 8-bit sRGB image.
-  RenderedView render(const TraceCamera& camera, const RayTable& rays) const;
+  CityRendering render(const TraceCamera& camera, const RayTable& rays) const;
 
  private:
   struct Sample;
   Sample traceSample(const TraceCamera& camera, const Eigen::Vector2f& normalized) const;
   Eigen::Vector3f shade(const Sample& sample) const;
-  void traceRows(const TraceCamera& camera, const RayTable& rays, ViewTruth& truth, cv::Mat3b* rgb) const;
+  void traceRows(const TraceCamera& camera, const RayTable& rays, CityViewTruth& truth, cv::Mat3b* rgb) const;
 
   const City& city_;
   RayTracer tracer_;

@@ -1,0 +1,39 @@
+// aerial_lift export RUN --format F --out PATH [--crs EPSG:N|utm|enu]: the labelled points, the
+// building meshes or the building inventory in a GIS format (DESIGN.md §5).
+
+#include <memory>
+
+#include "aerial_lift/core/progress.h"
+#include "aerial_lift/field/run.h"
+#include "aerial_lift/scene/scene.h"
+#include "command.h"
+#include "run_export.h"
+
+namespace aerial_lift::cli {
+namespace {
+
+void setupExport(CLI::App& app, const GlobalOptions&) {
+  auto o = std::make_shared<std::pair<std::string, ExportRequest>>();
+  CLI::App* command = app.add_subcommand("export", "Write the labelled points, building meshes or building inventory");
+  command->add_option("run", o->first, "Run folder (after query)")->required();
+  command->add_option("--format", o->second.format, "las, ply, draco, meshes, cityjson, geojson, gpkg, postgis, csv or report")
+      ->required();
+  command->add_option("--out", o->second.out,
+                      "Output file (a folder for meshes; a libpq connection string for postgis, e.g. "
+                      "\"host=localhost dbname=gis\")")
+      ->required();
+  command->add_option("--crs", o->second.crs,
+                      "Output CRS: utm (the origin's zone), enu (local), EPSG:326zz/327zz; default: geo.json's crs, else utm");
+  command->add_option("--table", o->second.table, "PostGIS table (created when missing)");
+  command->callback([o] {
+    Run run = Run::open(o->first);
+    const Scene scene = Scene::open(run.sceneFolder(), {false});
+    Progress::message("export", exportRun(run, scene, o->second));
+  });
+}
+
+}  // namespace
+
+AERIAL_LIFT_COMMAND(export, setupExport);
+
+}  // namespace aerial_lift::cli

@@ -1,0 +1,90 @@
+#include "run_export.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "aerial_lift/core/error.h"
+#include "aerial_lift/core/json_file.h"
+#include "aerial_lift/exporters/cityjson_writer.h"
+#include "aerial_lift/exporters/csv_writer.h"
+#include "aerial_lift/exporters/geojson_writer.h"
+#include "aerial_lift/exporters/gpkg_writer.h"
+#include "aerial_lift/exporters/mesh_writers.h"
+#include "aerial_lift/exporters/point_export.h"
+#include "aerial_lift/exporters/point_writer_registry.h"
+#include "aerial_lift/exporters/postgis_writer.h"
+#include "aerial_lift/exporters/report_writer.h"
+#include "aerial_lift/field/run.h"
+#include "aerial_lift/lift/labelled_points.h"
+#include "aerial_lift/pointcloud/ply_reader.h"
+#include "aerial_lift/scene/scene.h"
+#include "run_inventory.h"
+
+namespace aerial_lift::cli {
+namespace fs = std::filesystem;
+namespace {
+
+const std::vector<std::string> kBuildingFormats = {"meshes", "cityjson", "geojson", "gpkg", "postgis", "csv", "report"};
+
+std::string lowercase(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  return text;
+}
+
+std::string exportPointsOfRun(const Run& run, const Scene& scene, const std::string& format, const fs::path& out,
+                              const Crs& crs) {
+  const fs::path labelled = labelledPointsPath(run);
+  if (!fs::exists(labelled)) throw fileError(labelled, "not found: run query first");
+  PlyReader points(labelled);
+  const auto writer = makePointWriter(format);
+  const PointExportSummary summary = exportPoints(points, scene.georeference(), crs, *writer, out, scene.classes());
+  return std::to_string(summary.points) + " points to " + out.string() + " (" + crs.code() + ")";
+}
+
+std::string exportBuildingsOfRun(Run& run, const Scene& scene, const std::string& format,
+                                 const ExportRequest& request, const Crs& crs) {
+  const BuildingInventory inventory = runInventory(run, scene);
+  nlohmann::json metrics = nlohmann::json::object();
+  if (fs::exists(run.evalPath())) metrics = readJsonFile(run.evalPath());
+  const BuildingExportContext context{inventory, scene.georeference(), crs,
+                                      run.folder().filename().string(), metrics, ""};
+  const fs::path out = request.out;
+  if (format == "meshes") {
+    const std::size_t files = writeBuildingMeshes(out, context);
+    return std::to_string(files) + " mesh files of " + std::to_string(inventory.buildings.size()) +
+           " buildings to " + out.string() + " (" + crs.code() + ")";
+  }
+  if (format == "cityjson") writeCityJson(out, context);
+  if (format == "geojson") writeGeoJson(out, context);
+  if (format == "gpkg") writeGeoPackage(out, context);
+  if (format == "csv") writeCsv(out, context);
+  if (format == "report") writeReport(out, context);
+  if (format == "postgis") {
+    writePostgis(request.out, context, request.table);
+    return std::to_string(inventory.buildings.size()) + " buildings to PostGIS table " + request.table;
+  }
+  return std::to_string(inventory.buildings.size()) + " buildings to " + out.string();
+}
+
+}  // namespace
+
+std::vector<std::string> exportFormats() {
+  std::vector<std::string> formats = pointWriterFormats();
+  formats.insert(formats.end(), kBuildingFormats.begin(), kBuildingFormats.end());
+  return formats;
+}
+
+std::string exportRun(Run& run, const Scene& scene, const ExportRequest& request) {
+  const std::string format = lowercase(request.format);
+  const Crs crs = scene.georeference().resolveCrs(request.crs);
+  const auto points = pointWriterFormats();
+  if (std::find(points.begin(), points.end(), format) != points.end())
+    return exportPointsOfRun(run, scene, format, request.out, crs);
+  if (std::find(kBuildingFormats.begin(), kBuildingFormats.end(), format) != kBuildingFormats.end())
+    return exportBuildingsOfRun(run, scene, format, request, crs);
+  std::string known;
+  for (const std::string& f : exportFormats()) known += (known.empty() ? "" : ", ") + f;
+  throw Error("unknown export format '" + request.format + "' (supported: " + known + ")");
+}
+
+}  // namespace aerial_lift::cli

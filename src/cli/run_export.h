@@ -1,0 +1,28 @@
+#pragma once
+// One export of a run (DESIGN.md §5), shared by the export and demo commands: the labelled points
+// (las, ply, draco), the building meshes, or the building inventory's GIS feeds.
+
+#include <string>
+#include <vector>
+
+namespace aerial_lift {
+class Run;
+class Scene;
+}  // namespace aerial_lift
+
+namespace aerial_lift::cli {
+
+struct ExportRequest {
+  std::string format;  // one of exportFormats()
+  std::string out;     // file or folder (meshes); for postgis the connection string (libpq DSN)
+  std::string crs;     // "", "utm", "enu" or "EPSG:326zz/327zz" (Georeference::resolveCrs)
+  std::string table = "aerial_lift_buildings";  // postgis
+};
+
+std::vector<std::string> exportFormats();
+
+// Error naming the format when it is unknown. Building formats analyse the run first when it has no
+// up-to-date inventory. Returns a one-line summary ("12 buildings to out.gpkg").
+std::string exportRun(Run& run, const Scene& scene, const ExportRequest& request);
+
+}  // namespace aerial_lift::cli

@@ -1,0 +1,153 @@
+// The whole chain end to end on the tiny synthetic city (few iterations): `demo` writes every
+// deliverable, readable by our readers and by GDAL, prints the summary, and resumes without
+// repeating stages; `analyse`, `export` and `eval` on its run, and their bad-input errors.
+
+#include <gtest/gtest.h>
+
+#include <gdal_priv.h>
+#include <ogrsf_frmts.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "aerial_lift/analytics/inventory_io.h"
+#include "aerial_lift/core/json_file.h"
+#include "aerial_lift/geo/crs_transform.h"
+#include "aerial_lift/pointcloud/las_reader.h"
+#include "aerial_lift/pointcloud/ply_reader.h"
+#include "aerial_lift/scene/scene.h"
+#include "test_support.h"
+
+namespace aerial_lift {
+namespace {
+namespace fs = std::filesystem;
+using testing::runAerialLift;
+
+// One demo run for the checks below (ctest runs every TEST in its own process, so the checks on
+// the demo's output are one TEST that calls them in turn).
+struct Demo {
+  testing::TempDir dir;
+  fs::path root = dir / "demo";
+  testing::CommandResult result;
+};
+
+std::size_t fileLines(const fs::path& path) {
+  std::ifstream in(path);
+  std::size_t lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  return lines;
+}
+
+void expectEveryDeliverableAndTheSummary(const Demo& d) {
+  for (const char* row : {"2-D building IoU", "3-D mIoU over the dense points", "PQ^scene buildings", "PSNR",
+                          "building footprint IoU", "stage times", "train geometry", "points.las"})
+    EXPECT_NE(d.result.out.find(row), std::string::npos) << row << "\n" << d.result.out;
+  EXPECT_NE(d.result.err.find("[train geometry]"), std::string::npos) << "progress goes to stderr";
+
+  const fs::path exports = d.root / "export";
+  const Scene scene = Scene::open(d.root / "scene", {false});
+  const BuildingInventory inventory = readInventory(d.root / "run" / "buildings" / "inventory.json");
+  ASSERT_FALSE(inventory.buildings.empty());
+  const std::size_t buildings = inventory.buildings.size();
+
+  // Points: every dense point, in the origin's UTM zone near the origin.
+  LasReader las(exports / "points.las");
+  EXPECT_EQ(las.count(), scene.inventory().dense_points);
+  EXPECT_EQ(las.crs().epsg, scene.georeference().defaultCrs().epsg);
+  const Eigen::Vector3d origin = CrsTransform(scene.georeference(), scene.georeference().defaultCrs()).fromEnu({0, 0, 0});
+  EXPECT_NEAR(las.header().min.x(), origin.x(), 1000.0);
+  EXPECT_NEAR(las.header().min.y(), origin.y(), 1000.0);
+  EXPECT_EQ(PlyReader(exports / "points.ply").count(), las.count());
+  EXPECT_GT(fs::file_size(exports / "points.drc"), 0u);
+
+  // Buildings: one mesh of each format per building, and one feature/row per building.
+  std::size_t meshes = 0;
+  for (const auto& entry : fs::directory_iterator(exports / "meshes")) meshes += entry.is_regular_file();
+  EXPECT_EQ(meshes, 3 * buildings);
+  const nlohmann::json city = readJsonFile(exports / "buildings.city.json");
+  EXPECT_EQ(city["type"], "CityJSON");
+  EXPECT_EQ(city["CityObjects"].size(), buildings);
+  EXPECT_EQ(readJsonFile(exports / "buildings.geojson")["features"].size(), buildings);
+  EXPECT_EQ(fileLines(exports / "buildings.csv"), buildings + 1);
+  GDALAllRegister();
+  auto* gpkg = static_cast<GDALDataset*>(GDALOpenEx((exports / "buildings.gpkg").c_str(), GDAL_OF_VECTOR, nullptr, nullptr, nullptr));
+  ASSERT_NE(gpkg, nullptr);
+  EXPECT_EQ(gpkg->GetLayer(0)->GetFeatureCount(), static_cast<GIntBig>(buildings));
+  GDALClose(gpkg);
+  EXPECT_NE(testing::readFile(exports / "report.html").find("<html"), std::string::npos);
+
+  // The evaluation of the run, 3-D figures included, is kept for the report.
+  const nlohmann::json eval = readJsonFile(d.root / "run" / "eval.json");
+  const double miou = eval["points"]["semantic"]["miou"];
+  EXPECT_GT(miou, 0.0);
+  EXPECT_LE(miou, 100.0);
+  EXPECT_TRUE(eval["buildings"].contains("median_footprint_iou"));
+  EXPECT_TRUE(eval["grouped_labels"].contains("groups"));
+}
+
+void expectRerunSkipsDoneStages(const Demo& d) {
+  const auto again = runAerialLift({"demo", "--preset", "tiny", "--out", d.root.string()});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("train geometry: already done"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("query dense points: already done"), std::string::npos) << again.err;
+}
+
+void expectExportsInEveryCrs(const Demo& d) {
+  const testing::TempDir out;
+  const std::string run = (d.root / "run").string();
+  const auto las = runAerialLift({"--quiet", "export", run, "--format", "LAS", "--out", (out / "enu.las").string(), "--crs", "enu"});
+  ASSERT_EQ(las.exit_code, 0) << las.err;
+  EXPECT_EQ(LasReader(out / "enu.las").crs().epsg, 0);  // local ENU has no EPSG code
+  const auto zone = runAerialLift({"--quiet", "export", run, "--format", "geojson", "--out", (out / "b.geojson").string()});
+  EXPECT_EQ(zone.exit_code, 0) << zone.err;
+  EXPECT_TRUE(fs::exists(out / "b.geojson"));
+}
+
+void expectBadExportsToBeOneLineErrorsThatWriteNothing(const Demo& d) {
+  const testing::TempDir out;
+  const std::string run = (d.root / "run").string();
+  struct Case {
+    std::vector<std::string> arguments;
+    const char* message;
+  };
+  const std::vector<Case> cases = {
+      {{"--quiet", "export", run, "--format", "shapefile", "--out", (out / "x.shp").string()}, "unknown export format 'shapefile'"},
+      {{"--quiet", "export", run, "--format", "las", "--out", (out / "x.las").string(), "--crs", "EPSG:4326"}, "EPSG:4326"},
+      {{"--quiet", "export", (out / "no-run").string(), "--format", "las", "--out", (out / "x.las").string()}, "run.json"},
+      {{"--quiet", "export", run, "--format", "las", "--out", (out / "missing" / "x.las").string()}, "missing"},
+  };
+  for (const Case& c : cases) {
+    const auto result = runAerialLift(c.arguments);
+    EXPECT_EQ(result.exit_code, 1) << c.message;
+    EXPECT_EQ(testing::countLines(result.err), 1) << result.err;
+    EXPECT_NE(result.err.find(c.message), std::string::npos) << result.err;
+  }
+  std::size_t left = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(out.path())) left += entry.is_regular_file();
+  EXPECT_EQ(left, 0u) << "nothing half-written";
+}
+
+TEST(Demo, WholeChainOnTheTinyCity) {
+  Demo d;
+  d.result = runAerialLift({"demo", "--preset", "tiny", "--iters", "40", "--out", d.root.string()});
+  ASSERT_EQ(d.result.exit_code, 0) << d.result.err;
+  expectEveryDeliverableAndTheSummary(d);
+  expectRerunSkipsDoneStages(d);
+  expectExportsInEveryCrs(d);
+  expectBadExportsToBeOneLineErrorsThatWriteNothing(d);
+}
+
+TEST(Analyse, RunWithoutQueryIsAClearError) {
+  const testing::TempDir dir;
+  const fs::path scene = dir / "tiny";
+  ASSERT_EQ(runAerialLift({"--quiet", "synth", "--preset", "tiny", "--seed", "3", "--out", scene.string()}).exit_code, 0);
+  const fs::path run = dir / "run";
+  ASSERT_EQ(runAerialLift({"--quiet", "train", scene.string(), "--run", run.string(), "--stage", "geometry", "--iters", "2"}).exit_code, 0);
+  const auto result = runAerialLift({"analyse", run.string()});
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.err.find("labelled.ply"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("query"), std::string::npos) << result.err;
+}
+
+}  // namespace
+}  // namespace aerial_lift
