@@ -10,23 +10,12 @@
 
 #include "aerial_lift/core/atomic_file.h"
 #include "aerial_lift/core/error.h"
+#include "aerial_lift/geo/quiet_gdal_errors.h"
 #include "aerial_lift/exporters/ogr_building_geometry.h"
 #include "aerial_lift/exporters/projected_building.h"
 
 namespace aerial_lift {
 namespace {
-
-// Keeps GDAL from printing while it is in scope; errors are reported through Error.
-class QuietGdalErrors {
- public:
-  QuietGdalErrors() {
-    CPLPushErrorHandler(CPLQuietErrorHandler);
-    CPLErrorReset();
-  }
-  ~QuietGdalErrors() { CPLPopErrorHandler(); }
-  QuietGdalErrors(const QuietGdalErrors&) = delete;
-  QuietGdalErrors& operator=(const QuietGdalErrors&) = delete;
-};
 
 struct DatasetCloser {
   void operator()(GDALDataset* dataset) const { GDALClose(dataset); }

@@ -12,21 +12,10 @@
 #include <cstdio>
 
 #include "aerial_lift/core/error.h"
+#include "aerial_lift/geo/quiet_gdal_errors.h"
 
 namespace aerial_lift {
 namespace {
-
-// Keeps GDAL from printing errors while it is in scope; the caller reports them.
-class QuietGdalErrors {
- public:
-  QuietGdalErrors() {
-    CPLPushErrorHandler(CPLQuietErrorHandler);
-    CPLErrorReset();
-  }
-  ~QuietGdalErrors() { CPLPopErrorHandler(); }
-  QuietGdalErrors(const QuietGdalErrors&) = delete;
-  QuietGdalErrors& operator=(const QuietGdalErrors&) = delete;
-};
 
 // "22.5431N" / "33.8688S" / "113.9366E": up to 8 decimals, trailing zeros dropped.
 std::string formatAngle(double degrees, char positive, char negative) {

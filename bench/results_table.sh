@@ -1,0 +1,150 @@
+#!/usr/bin/env bash
+# The results table of the paper's Tables 2-6 on the synthetic benchmark: for each preset and seed,
+# the demo pipeline (geometry with the MVS depth prior, fused semantic labels, grouped instances),
+# then from the same geometry: the semantic field on the raw labels (Semantic-NeRF style), the
+# instance ablation (SAM masks / + geometry filter / + filter + cross-view grouping) for both
+# instance methods, and a geometry without the depth prior. Every figure comes from `aerial_lift
+# eval`; the script only gathers them into OUT/results.md and OUT/results.json.
+#
+#   bench/results_table.sh [--out DIR] [--presets "small medium"] [--seeds "1 2 3"] [--table-only]
+# --table-only gathers the table from the eval files already in DIR.
+set -euo pipefail
+ROOT="$(cd "$(dirname "$0")/.." && pwd)"
+AL="${AERIAL_LIFT:-$ROOT/build/src/cli/aerial_lift}"
+OUT=results
+PRESETS="small"
+SEEDS="1"
+RUN_PIPELINE=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) OUT="$2"; shift 2 ;;
+    --presets) PRESETS="$2"; shift 2 ;;
+    --seeds) SEEDS="$2"; shift 2 ;;
+    --table-only) RUN_PIPELINE=0; shift ;;
+    *) echo "usage: $0 [--out DIR] [--presets \"small medium\"] [--seeds \"1 2 3\"]" >&2; exit 2 ;;
+  esac
+done
+mkdir -p "$OUT"
+OUT="$(cd "$OUT" && pwd)"
+
+# A copy of run $1 at $2 without the stages named after it (and without what depends on them).
+derived_run() {
+  local from=$1 to=$2; shift 2
+  rm -rf "$to"; cp -r "$from" "$to"
+  rm -rf "$to/points" "$to/buildings" "$to/eval.json"
+  for stage in "$@"; do rm -f "$to/checkpoints/$stage.ckpt"; done
+  python3 - "$to/run.json" "$@" <<'PY'
+import json, sys
+path, stages = sys.argv[1], sys.argv[2:]
+run = json.load(open(path))
+for name in stages + ["query", "analyse"]:
+    run["stages"].pop(name, None)
+json.dump(run, open(path, "w"), indent=2)
+PY
+}
+
+evaluate() {  # run folder -> its eval JSON next to it
+  "$AL" --quiet query "$SCENE" --run "$1"
+  "$AL" --quiet eval "$SCENE" --run "$1" --json > "$1.eval.json"
+}
+
+[ "$RUN_PIPELINE" = 1 ] && for preset in $PRESETS; do
+  for seed in $SEEDS; do
+    CASE="$OUT/${preset}_seed$seed"
+    SCENE="$CASE/scene"
+    echo "== $preset, seed $seed" >&2
+    start=$(date +%s)
+    "$AL" demo --preset "$preset" --seed "$seed" --out "$CASE" > "$CASE.demo.txt"
+    echo $(( $(date +%s) - start )) > "$CASE.demo_seconds"
+    cp "$CASE/run/eval.json" "$CASE/run.eval.json"
+    RUN="$CASE/run"
+    "$AL" --quiet group "$SCENE" --run "$RUN" --output sam --no-filter --no-cross-view
+    "$AL" --quiet group "$SCENE" --run "$RUN" --output filtered --no-cross-view
+    derived_run "$RUN" "$CASE/semantic_raw" semantic instance
+    "$AL" --quiet train "$SCENE" --run "$CASE/semantic_raw" --stage semantic --semantic-labels raw
+    evaluate "$CASE/semantic_raw"
+    for method in contrastive assignment; do
+      for labels in sam filtered groups; do
+        derived_run "$RUN" "$CASE/instance_${method}_$labels" instance
+        "$AL" --quiet train "$SCENE" --run "$CASE/instance_${method}_$labels" --stage instance \
+          --instance-method "$method" --instance-labels "$labels"
+        evaluate "$CASE/instance_${method}_$labels"
+      done
+    done
+    "$AL" --quiet train "$SCENE" --run "$CASE/no_depth_prior" --stage geometry --no-depth-prior --time-budget 900
+    "$AL" --quiet eval "$SCENE" --run "$CASE/no_depth_prior" --json > "$CASE/no_depth_prior.eval.json"
+  done
+done
+
+python3 - "$OUT" <<'PY'
+import glob, json, math, os, statistics, sys
+out = sys.argv[1]
+
+def get(d, *path):
+    for key in path:
+        if not isinstance(d, dict) or key not in d:
+            return float("nan")
+        d = d[key]
+    return d if isinstance(d, (int, float)) else float("nan")
+
+rows = [  # (table, row label, file, json path)
+    ("Tab. 2 labels", "2-D mIoU, raw labels (all views)", "run", ("raw_labels", "semantic_all_views", "miou")),
+    ("Tab. 2 labels", "2-D mIoU, fused labels (all views)", "run", ("fused_labels", "semantic_all_views", "miou")),
+    ("Tab. 2 labels", "2-D building IoU, raw labels", "run", ("raw_labels", "semantic_all_views", "building_iou")),
+    ("Tab. 2 labels", "2-D building IoU, fused labels", "run", ("fused_labels", "semantic_all_views", "building_iou")),
+    ("Tab. 3 semantic field", "2-D mIoU, field on raw labels (Semantic-NeRF)", "semantic_raw", ("fields", "semantic", "miou")),
+    ("Tab. 3 semantic field", "2-D mIoU, field on fused labels", "run", ("fields", "semantic", "miou")),
+    ("Tab. 3 semantic field", "3-D mIoU, field on raw labels", "semantic_raw", ("points", "semantic", "miou")),
+    ("Tab. 3 semantic field", "3-D mIoU, field on fused labels", "run", ("points", "semantic", "miou")),
+]
+for method in ("contrastive", "assignment"):
+    for labels, name in (("sam", "SAM masks"), ("filtered", "+ geometry filter"), ("groups", "+ filter + cross-view")):
+        rows.append(("Tab. 5 instances", f"PQ^scene 2-D, {method}, {name}", f"instance_{method}_{labels}", ("fields", "instance_pq", "pq")))
+        rows.append(("Tab. 5 instances", f"PQ^scene 3-D points, {method}, {name}", f"instance_{method}_{labels}", ("points", "building_pq", "pq")))
+rows += [
+    ("Tab. 6 geometry", "PSNR, with MVS depth prior (dB)", "run", ("fields", "psnr")),
+    ("Tab. 6 geometry", "PSNR, without depth prior (dB)", "no_depth_prior", ("fields", "psnr")),
+    ("Tab. 6 geometry", "depth error % altitude, with prior", "run", ("fields", "depth_median_abs_error_pct_of_altitude")),
+    ("Tab. 6 geometry", "depth error % altitude, without prior", "no_depth_prior", ("fields", "depth_median_abs_error_pct_of_altitude")),
+    ("Buildings", "footprint IoU (median)", "run", ("buildings", "median_footprint_iou")),
+    ("Buildings", "|height error| m (median)", "run", ("buildings", "median_abs_height_error_m")),
+    ("Buildings", "volume error % (median)", "run", ("buildings", "median_abs_volume_error_pct")),
+    ("Buildings", "matched % of the survey area's", "run", ("buildings", "matched_pct")),
+]
+
+cases = sorted(d for d in glob.glob(os.path.join(out, "*_seed*")) if os.path.isdir(d))
+presets = sorted({os.path.basename(c).split("_seed")[0] for c in cases})
+result = {"rows": []}
+lines = ["| table | figure | " + " | ".join(f"{p} (mean ± sd over seeds)" for p in presets) + " |",
+         "|---|---|" + "---|" * len(presets)]
+for table, label, run, path in rows:
+    row = {"table": table, "figure": label}
+    cells = []
+    for preset in presets:
+        values = []
+        for case in cases:
+            if os.path.basename(case).split("_seed")[0] != preset:
+                continue
+            f = os.path.join(case, run + ".eval.json")
+            if os.path.exists(f):
+                v = get(json.load(open(f)), *path)
+                if not math.isnan(v):
+                    values.append(v)
+        row[preset] = values
+        if not values:
+            cells.append("-")
+        elif len(values) == 1:
+            cells.append(f"{values[0]:.2f}")
+        else:
+            cells.append(f"{statistics.mean(values):.2f} ± {statistics.stdev(values):.2f}")
+    result["rows"].append(row)
+    lines.append(f"| {table} | {label} | " + " | ".join(cells) + " |")
+for preset in presets:
+    seconds = [int(open(c + ".demo_seconds").read()) for c in cases
+               if os.path.basename(c).startswith(preset + "_seed") and os.path.exists(c + ".demo_seconds")]
+    result.setdefault("demo_seconds", {})[preset] = seconds
+    lines.append(f"| Time | demo, {preset} (s) | " + ", ".join(map(str, seconds)) + " |")
+json.dump(result, open(os.path.join(out, "results.json"), "w"), indent=2)
+open(os.path.join(out, "results.md"), "w").write("\n".join(lines) + "\n")
+print("\n".join(lines))
+PY
