@@ -21,7 +21,7 @@ while [ $# -gt 0 ]; do
     --presets) PRESETS="$2"; shift 2 ;;
     --seeds) SEEDS="$2"; shift 2 ;;
     --table-only) RUN_PIPELINE=0; shift ;;
-    *) echo "usage: $0 [--out DIR] [--presets \"small medium\"] [--seeds \"1 2 3\"]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--out DIR] [--presets \"small medium\"] [--seeds \"1 2 3\"] [--table-only]" >&2; exit 2 ;;
   esac
 done
 mkdir -p "$OUT"
@@ -107,7 +107,7 @@ rows += [
     ("Tab. 6 geometry", "depth error % altitude, with prior", "run", ("fields", "depth_median_abs_error_pct_of_altitude")),
     ("Tab. 6 geometry", "depth error % altitude, without prior", "no_depth_prior", ("fields", "depth_median_abs_error_pct_of_altitude")),
     ("Buildings", "footprint IoU (median)", "run", ("buildings", "median_footprint_iou")),
-    ("Buildings", "|height error| m (median)", "run", ("buildings", "median_abs_height_error_m")),
+    ("Buildings", "abs. height error m (median)", "run", ("buildings", "median_abs_height_error_m")),
     ("Buildings", "volume error % (median)", "run", ("buildings", "median_abs_volume_error_pct")),
     ("Buildings", "matched % of the survey area's", "run", ("buildings", "matched_pct")),
 ]

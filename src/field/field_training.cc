@@ -173,15 +173,14 @@ namespace {
 // pixels of the training views; the clusters' centroids are what rendering and querying assign to.
 nlohmann::json clusterEmbeddings(const RadianceField& radiance, const OccupancyGrid& occupancy, const SceneBox& box,
                                  const MarchingConfig& marching, const LabelField& head, const InstanceLabels& labels,
-                                 int min_cluster_size, std::uint64_t seed) {
-  constexpr std::size_t kSamples = 20000;
+                                 int min_cluster_size, std::size_t cluster_samples, std::uint64_t seed) {
   std::mt19937_64 random(seed);
   std::vector<std::pair<std::size_t, int>> candidates;
   for (std::size_t v = 0; v < labels.views.size(); ++v)
     for (int p = 0; p < static_cast<int>(labels.ids[v].total()); ++p)
       if (labels.ids[v](p / labels.ids[v].cols, p % labels.ids[v].cols) > 0) candidates.emplace_back(v, p);
   std::shuffle(candidates.begin(), candidates.end(), random);
-  candidates.resize(std::min(candidates.size(), kSamples));
+  candidates.resize(std::min(candidates.size(), cluster_samples));
   CameraRayCache cache;
   std::vector<Ray> rays;
   for (const auto& [v, p] : candidates)
@@ -229,6 +228,7 @@ void trainInstance(const Scene& scene, Run& run, const TrainOptions& options) {
     record["labels"] = options.instance_labels;
     record["semantic_labels"] = options.semantic_labels;
     record["cluster_min_size"] = options.cluster_min_size;
+    record["cluster_samples"] = options.cluster_samples;
     record["status"] = "running";
     run.save();
   }
@@ -245,6 +245,7 @@ void trainInstance(const Scene& scene, Run& run, const TrainOptions& options) {
                           slow.get(), config, run.seed() + 21);
   resume(run, "instance", trainer);
   const int min_cluster_size = record.value("cluster_min_size", options.cluster_min_size);
+  const int cluster_samples = record.value("cluster_samples", options.cluster_samples);
   runStage(
       "instance", run, trainer, config.iterations, options,
       [](const LabelStepStatistics& s) {
@@ -255,7 +256,8 @@ void trainInstance(const Scene& scene, Run& run, const TrainOptions& options) {
       [&](Checkpoint& checkpoint) {
         if (config.method == InstanceMethod::Contrastive)
           checkpoint.meta()["centroids"] = clusterEmbeddings(*geometry.radiance, *geometry.occupancy, run.box(), geometry.marching, *head, labels,
-                                                             min_cluster_size, run.seed() + 22);
+                                                             min_cluster_size, static_cast<std::size_t>(cluster_samples),
+                                                             run.seed() + 22);
       });
 }
 

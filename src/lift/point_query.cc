@@ -58,9 +58,8 @@ PointChunk queryPoints(const TrainedFields& fields, const std::vector<const View
     });
     RadianceField::Geometry geometry;
     fields.radiance->evaluateGeometry(positions.data(), n, geometry, nullptr);
-    Eigen::MatrixXf input, logits, instance_outputs;
+    Eigen::MatrixXf input, logits;
     fields.semantic->forward(positions.data(), geometry.features, input, logits, nullptr);
-    if (fields.instance) fields.instance->forward(positions.data(), geometry.features, input, instance_outputs, nullptr);
     const std::size_t base = out.size();
     out.positions.insert(out.positions.end(), chunk.positions.begin(), chunk.positions.end());
     out.normals.insert(out.normals.end(), chunk.normals.begin(), chunk.normals.end());
@@ -76,9 +75,25 @@ PointChunk queryPoints(const TrainedFields& fields, const std::vector<const View
       const float confidence = e.maxCoeff(&label) / e.sum();
       out.classes[base + i] = static_cast<std::uint8_t>(label);
       out.confidences[base + i] = static_cast<std::uint8_t>(confidence * 255.0f + 0.5f);
-      if (fields.instance && label == building)
-        out.building_ids[base + i] = fields.instanceId(instance_outputs.col(static_cast<Eigen::Index>(i)).data());
     });
+    // The instance field only where the semantic field says building.
+    if (fields.instance) {
+      std::vector<std::size_t> buildings;
+      for (std::size_t i = 0; i < n; ++i)
+        if (usable[i] && out.classes[base + i] == building) buildings.push_back(i);
+      const auto m = static_cast<Eigen::Index>(buildings.size());
+      std::vector<float> building_positions(3 * buildings.size());
+      Eigen::MatrixXf building_features(geometry.features.rows(), m), instance_outputs;
+      for (Eigen::Index k = 0; k < m; ++k) {
+        const std::size_t i = buildings[static_cast<std::size_t>(k)];
+        std::copy_n(&positions[3 * i], 3, &building_positions[3 * static_cast<std::size_t>(k)]);
+        building_features.col(k) = geometry.features.col(static_cast<Eigen::Index>(i));
+      }
+      fields.instance->forward(building_positions.data(), building_features, input, instance_outputs, nullptr);
+      tbb::parallel_for(Eigen::Index(0), m, [&](Eigen::Index k) {
+        out.building_ids[base + buildings[static_cast<std::size_t>(k)]] = fields.instanceId(instance_outputs.col(k).data());
+      });
+    }
     for (std::size_t i = 0; i < n; ++i) {
       statistics.unseen += unseen[i];
       statistics.off_surface += !unseen[i] && !usable[i];

@@ -23,6 +23,7 @@ struct TrainOptions {
   std::string instance_labels = "sam";  // sam | gt | a RUN/labels folder of `group` (e.g. groups)
   InstanceMethod instance_method = InstanceMethod::Contrastive;
   int cluster_min_size = 30;        // HDBSCAN min_cluster_size for the contrastive embeddings
+  int cluster_samples = 60000;      // building pixels of the training views whose embeddings are clustered
   // Optional overrides in the tiny-cuda-nn style: {"geometry": {"field": {...}, "training": {...}},
   // "semantic": {...}, "instance": {...}}.
   nlohmann::json config = nlohmann::json::object();
