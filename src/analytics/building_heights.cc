@@ -27,6 +27,9 @@ RoofHeights roofHeights(const std::vector<double>& point_z, const std::vector<do
   const std::vector<double>& ends = surface_z.empty() ? point_z : surface_z;
   heights.min = percentile(ends, options.roof_min_percentile);
   heights.max = percentile(ends, options.roof_max_percentile);
+  // The ends come from the roof surface, the percentiles from the points: keep them ordered.
+  heights.min = std::min(heights.min, heights.p50);
+  heights.max = std::max(heights.max, heights.p70);
   return heights;
 }
 

@@ -47,7 +47,7 @@ std::string exportBuildingsOfRun(Run& run, const Scene& scene, const std::string
   nlohmann::json metrics = nlohmann::json::object();
   if (fs::exists(run.evalPath())) metrics = readJsonFile(run.evalPath());
   const BuildingExportContext context{inventory, scene.georeference(), crs,
-                                      run.folder().filename().string(), metrics, ""};
+                                      fs::weakly_canonical(run.folder()).filename().string(), metrics, ""};
   const fs::path out = request.out;
   if (format == "meshes") {
     const std::size_t files = writeBuildingMeshes(out, context);

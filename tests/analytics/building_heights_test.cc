@@ -34,7 +34,8 @@ TEST(RoofHeights, RobustEndsIgnoreAFewOutliers) {
   surface.back() = 12.0;
   const RoofHeights from_surface = roofHeights(z, surface);
   EXPECT_DOUBLE_EQ(from_surface.min, 10.5);
-  EXPECT_DOUBLE_EQ(from_surface.max, 10.5);
+  // The surface lies below the points' p70: max is widened to it, so the heights stay ordered.
+  EXPECT_DOUBLE_EQ(from_surface.max, from_surface.p70);
   EXPECT_DOUBLE_EQ(from_surface.p70, heights.p70);
   for (int k = 0; k < 20; ++k) surface[k] = 9.0, surface[999 - k] = 12.0;  // 2 % at each end
   EXPECT_DOUBLE_EQ(roofHeights(z, surface).min, 9.0);

@@ -40,7 +40,8 @@ struct RoofHeights {
 };
 
 // p50 and p70 from the z of the (outlier-free) roof points, as 3DBAG; min and max the robust-end
-// percentiles of `surface_z` (the roof raster's heights), or of the points when it is empty.
+// percentiles of `surface_z` (the roof raster's heights), or of the points when it is empty; the
+// ends are widened to p50 / p70 where the two sets disagree, so min <= p50 <= p70 <= max.
 // `point_z` must not be empty.
 RoofHeights roofHeights(const std::vector<double>& point_z, const std::vector<double>& surface_z,
                         const HeightOptions& options = {});
