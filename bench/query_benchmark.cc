@@ -46,13 +46,8 @@ class CycledPoints : public PointSource {
 };
 
 PointChunk densePoints(const Scene& scene) {
-  PointChunk all, chunk;
   const auto source = scene.openDensePoints();
-  while (source->read(1 << 18, chunk)) {
-    all.positions.insert(all.positions.end(), chunk.positions.begin(), chunk.positions.end());
-    all.normals.insert(all.normals.end(), chunk.normals.begin(), chunk.normals.end());
-    all.colors.insert(all.colors.end(), chunk.colors.begin(), chunk.colors.end());
-  }
+  PointChunk all = readAllPoints(*source);
   if (all.empty()) throw Error("query benchmark: the scene has no dense points");
   return all;
 }

@@ -27,16 +27,7 @@ PointChunk readLabelledPoints(const fs::path& path) {
   PlyReader reader(path);
   if (!reader.hasProperty("class") || !reader.hasProperty("building_id"))
     throw fileError(path, "has no class and building_id properties: not a labelled cloud");
-  PointChunk all, chunk;
-  while (reader.read(1 << 18, chunk)) {
-    all.positions.insert(all.positions.end(), chunk.positions.begin(), chunk.positions.end());
-    all.normals.insert(all.normals.end(), chunk.normals.begin(), chunk.normals.end());
-    all.colors.insert(all.colors.end(), chunk.colors.begin(), chunk.colors.end());
-    all.classes.insert(all.classes.end(), chunk.classes.begin(), chunk.classes.end());
-    all.building_ids.insert(all.building_ids.end(), chunk.building_ids.begin(), chunk.building_ids.end());
-    all.confidences.insert(all.confidences.end(), chunk.confidences.begin(), chunk.confidences.end());
-  }
-  return all;
+  return readAllPoints(reader);
 }
 
 }  // namespace aerial_lift

@@ -61,9 +61,8 @@ PointChunk queryPoints(const TrainedFields& fields, const std::vector<const View
     Eigen::MatrixXf input, logits;
     fields.semantic->forward(positions.data(), geometry.features, input, logits, nullptr);
     const std::size_t base = out.size();
-    out.positions.insert(out.positions.end(), chunk.positions.begin(), chunk.positions.end());
-    out.normals.insert(out.normals.end(), chunk.normals.begin(), chunk.normals.end());
-    out.colors.insert(out.colors.end(), chunk.colors.begin(), chunk.colors.end());
+    chunk.classes.clear(), chunk.building_ids.clear(), chunk.confidences.clear();  // labelled here
+    out.append(chunk);
     out.classes.resize(base + n, 0);
     out.building_ids.resize(base + n, 0);
     out.confidences.resize(base + n, 0);

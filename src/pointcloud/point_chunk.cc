@@ -1,5 +1,7 @@
 #include "aerial_lift/pointcloud/point_chunk.h"
 
+#include "aerial_lift/pointcloud/point_source.h"
+
 namespace aerial_lift {
 
 void PointChunk::clear() {
@@ -18,6 +20,28 @@ void PointChunk::resize(std::size_t count, bool with_normals, bool with_colors, 
   classes.resize(with_labels ? count : 0);
   building_ids.resize(with_labels ? count : 0);
   confidences.resize(with_labels ? count : 0);
+}
+
+namespace {
+template <typename T>
+void appendTo(std::vector<T>& to, const std::vector<T>& from) {
+  to.insert(to.end(), from.begin(), from.end());
+}
+}  // namespace
+
+void PointChunk::append(const PointChunk& other) {
+  appendTo(positions, other.positions);
+  appendTo(normals, other.normals);
+  appendTo(colors, other.colors);
+  appendTo(classes, other.classes);
+  appendTo(building_ids, other.building_ids);
+  appendTo(confidences, other.confidences);
+}
+
+PointChunk readAllPoints(PointSource& source, std::size_t piece) {
+  PointChunk all, chunk;
+  while (source.read(piece, chunk)) all.append(chunk);
+  return all;
 }
 
 }  // namespace aerial_lift

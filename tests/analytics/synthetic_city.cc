@@ -24,17 +24,11 @@ double median(std::vector<double> values) {
 
 PointChunk truthLabelledPoints(const std::filesystem::path& scene_path) {
   const Scene scene = Scene::open(scene_path, {false});
-  PointChunk points, chunk;
-  const auto dense = scene.openDensePoints();
-  while (dense->read(1 << 16, chunk)) {
-    points.positions.insert(points.positions.end(), chunk.positions.begin(), chunk.positions.end());
-    points.normals.insert(points.normals.end(), chunk.normals.begin(), chunk.normals.end());
-  }
+  PointChunk points = readAllPoints(*scene.openDensePoints());
   PlyReader labels(scene_path / "gt" / "points.ply");
-  while (labels.read(1 << 16, chunk)) {
-    points.classes.insert(points.classes.end(), chunk.classes.begin(), chunk.classes.end());
-    points.building_ids.insert(points.building_ids.end(), chunk.building_ids.begin(), chunk.building_ids.end());
-  }
+  PointChunk truth = readAllPoints(labels);
+  points.classes = std::move(truth.classes);
+  points.building_ids = std::move(truth.building_ids);
   if (points.classes.size() != points.size() || points.building_ids.size() != points.size())
     throw Error("gt/points.ply does not label every dense point");
   return points;

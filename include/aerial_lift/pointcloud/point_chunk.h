@@ -26,6 +26,12 @@ struct PointChunk {
   bool empty() const { return positions.empty(); }
   void clear();
   void resize(std::size_t count, bool normals, bool colors, bool labels);
+  // Appends every attribute array of `other` to this one's (the caller keeps them consistent).
+  void append(const PointChunk& other);
 };
+
+class PointSource;
+// The whole of `source` in one chunk, read in pieces of `piece` points.
+PointChunk readAllPoints(PointSource& source, std::size_t piece = std::size_t{1} << 18);
 
 }  // namespace aerial_lift
