@@ -51,8 +51,8 @@ void setupTrain(CLI::App& app, const GlobalOptions&) {
                       "Masks of the instance field: sam, gt, or a RUN/labels folder written by group (e.g. groups)");
   command->add_option("--instance-method", o->instance_method, "Instance field method")
       ->check(CLI::IsMember({"contrastive", "assignment"}));
-  command->add_option("--cluster-min-size", o->train.cluster_min_size, "HDBSCAN min_cluster_size (contrastive)");
-  command->add_option("--cluster-samples", o->train.cluster_samples, "Building pixels whose embeddings HDBSCAN clusters (contrastive)");
+  command->add_option("--cluster-min-size", o->train.cluster_min_size, "Fewest pixels of a building prototype (HDBSCAN min_cluster_size; assignment: of a slot piece)");
+  command->add_option("--cluster-samples", o->train.cluster_samples, "Building pixels, sampled per segment, from which the building prototypes are found");
   command->add_option("--config", o->config_file, "JSON overrides of the field and training configuration");
   command->add_option("--geometry-from", o->geometry_from, "Reuse the finished geometry of another run of the scene");
   command->add_option("--seed", o->seed, "Random seed of a new run");

@@ -19,6 +19,7 @@
 #include "aerial_lift/field/field_renderer.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/field/trained_fields.h"
+#include "aerial_lift/field/training_pixels.h"
 #include "aerial_lift/lift/labelled_points.h"
 #include "aerial_lift/pointcloud/ply_reader.h"
 #include "aerial_lift/scene/depth_map.h"
@@ -147,19 +148,37 @@ double groundLevel(const Scene& scene) {
   return median(heights);
 }
 
+// Pixels whose true surface lies inside the run's scene box, the only region the fields model:
+// oblique views also see buildings beyond it, towards the horizon, that no field can label.
+cv::Mat1b insideFieldBox(const View& view, const CameraRays& rays, const cv::Mat1f& true_depth, const SceneBox& box) {
+  constexpr float kTolerance = 1.0f;  // metres: surfaces on the box's faces count as inside
+  cv::Mat1b inside(true_depth.size(), 0);
+  for (int p = 0; p < static_cast<int>(true_depth.total()); ++p) {
+    const float depth = true_depth(p / true_depth.cols, p % true_depth.cols);
+    if (depth <= 0) continue;
+    const Ray ray = pixelRay(view, rays, p, box, depth);
+    if (ray.t_far > ray.t_near && ray.mvs_t >= ray.t_near - kTolerance && ray.mvs_t <= ray.t_far + kTolerance)
+      inside(p / inside.cols, p % inside.cols) = 255;
+  }
+  return inside;
+}
+
 nlohmann::json evaluateFields(const Scene& scene, const Run& run) {
   const TrainedFields fields = TrainedFields::load(run);
   const FieldRenderer renderer(fields);
   const ClassTable& classes = scene.classes();
   ConfusionMatrix semantic(classes.count());
-  SegmentOverlap instances(TrueZero::background);
+  ConfusionMatrix semantic_all_pixels(classes.count());
+  SegmentOverlap instances(TrueZero::background), instances_all_pixels(TrueZero::background);
+  CameraRayCache rays;
+  std::size_t labelled_pixels = 0, labelled_outside = 0;
   std::vector<double> psnrs, ssims, depth_errors, altitudes;
   const double ground = groundLevel(scene);
   const auto views = scene.testViews();
   Progress progress("eval fields", views.size(), "views");
   for (const View* view : views) {
     const RenderedView rendered = renderer.render(*view);
-    const ViewTruth truth = loadTruth(scene, *view);
+    ViewTruth truth = loadTruth(scene, *view);
     const cv::Mat3b image = scene.loadImage(*view);
     psnrs.push_back(psnr(rendered.rgb, image));
     ssims.push_back(ssim(rendered.rgb, image));
@@ -168,6 +187,15 @@ nlohmann::json evaluateFields(const Scene& scene, const Run& run) {
         for (int c = 0; c < truth.depth.cols; ++c)
           if (truth.depth(r, c) > 0) depth_errors.push_back(std::abs(rendered.depth(r, c) - truth.depth(r, c)));
     if (std::isfinite(ground)) altitudes.push_back(view->center.z() - ground);
+    if (!rendered.semantic.empty()) semantic_all_pixels.add(rendered.semantic, truth.semantic);
+    if (!rendered.instance.empty()) addBuildingSegments(instances_all_pixels, rendered.instance, truth);
+    if (!truth.depth.empty()) {
+      const cv::Mat1b outside = insideFieldBox(*view, rays.get(*view->camera), truth.depth, fields.box) == 0;
+      const int labelled = cv::countNonZero(truth.semantic);
+      truth.semantic.setTo(0, outside);
+      labelled_pixels += labelled;
+      labelled_outside += labelled - cv::countNonZero(truth.semantic);
+    }
     if (!rendered.semantic.empty()) semantic.add(rendered.semantic, truth.semantic);
     if (!rendered.instance.empty()) addBuildingSegments(instances, rendered.instance, truth);
     progress.advance();
@@ -186,8 +214,15 @@ nlohmann::json evaluateFields(const Scene& scene, const Run& run) {
       out["depth_median_abs_error_pct_of_altitude"] = 100.0 * error / mean(altitudes);
     }
   }
-  if (fields.semantic) out["semantic"] = semanticFigures(semantic, classes);
-  if (fields.instance) out["instance_pq"] = panopticFigures(instances);
+  if (labelled_pixels > 0) out["labelled_pixels_outside_box_pct"] = 100.0 * labelled_outside / labelled_pixels;
+  if (fields.semantic) {
+    out["semantic"] = semanticFigures(semantic, classes);
+    out["semantic_all_pixels"] = semanticFigures(semantic_all_pixels, classes);
+  }
+  if (fields.instance) {
+    out["instance_pq"] = panopticFigures(instances);
+    out["instance_pq_all_pixels"] = panopticFigures(instances_all_pixels);
+  }
   return out;
 }
 

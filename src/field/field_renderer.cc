@@ -58,8 +58,12 @@ void FieldRenderer::renderRays(const std::vector<Ray>& rays, RayOutputs& out) co
       }
       if (fields_.instance && (!fields_.semantic || out.label[o] == fields_.building_class) && end > begin) {
         Eigen::VectorXf rendered = Eigen::VectorXf::Zero(instance_outputs.rows());
-        for (std::uint32_t s = begin; s < end; ++s) rendered += samples.weights[s] * instance_outputs.col(s);
-        out.instance[o] = fields_.instanceId(rendered.data());
+        Eigen::Vector3f surface = Eigen::Vector3f::Zero();
+        for (std::uint32_t s = begin; s < end; ++s) {
+          rendered += samples.weights[s] * instance_outputs.col(s);
+          surface += samples.weights[s] * Eigen::Map<const Eigen::Vector3f>(&samples.positions[3 * s]);
+        }
+        out.instance[o] = fields_.instanceId(rendered.data(), surface / weight_sum);
       }
     });
   }

@@ -1,5 +1,6 @@
 #include "aerial_lift/field/field_training.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -7,15 +8,17 @@
 #include <random>
 
 #include "aerial_lift/cluster/hdbscan.h"
-#include "aerial_lift/cluster/centroids.h"
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/progress.h"
 #include "aerial_lift/field/checkpoint.h"
 #include "aerial_lift/field/weighted_samples.h"
 #include "aerial_lift/field/geometry_trainer.h"
+#include "aerial_lift/field/instance_prototypes.h"
 #include "aerial_lift/field/label_sources.h"
 #include "aerial_lift/field/run.h"
+#include "aerial_lift/field/segment_sampling.h"
 #include "aerial_lift/field/semantic_trainer.h"
+#include "aerial_lift/field/spatial_split.h"
 #include "aerial_lift/field/trained_fields.h"
 #include "aerial_lift/field/training_pixels.h"
 #include "aerial_lift/scene/scene.h"
@@ -169,45 +172,63 @@ void trainSemantic(const Scene& scene, Run& run, const TrainOptions& options) {
 
 namespace {
 
-// Contrastive Lift's instance ids: HDBSCAN over the rendered embeddings of supervised (building)
-// pixels of the training views; the clusters' centroids are what rendering and querying assign to.
-nlohmann::json clusterEmbeddings(const RadianceField& radiance, const OccupancyGrid& occupancy, const SceneBox& box,
-                                 const MarchingConfig& marching, const LabelField& head, const InstanceLabels& labels,
-                                 int min_cluster_size, std::size_t cluster_samples, std::uint64_t seed) {
+// The building prototypes of a trained instance field, from its rendered outputs at supervised
+// (building) pixels of the training views, sampled per segment. Contrastive Lift: HDBSCAN over the
+// embeddings. Linear assignment: each slot's pixels, split into the pieces that touch on the ground
+// plan. A prototype keeps its cluster's mean output and the extent of its surface points.
+nlohmann::json buildingPrototypes(const TrainedFields& geometry, const SceneBox& box, const LabelField& head,
+                                  InstanceMethod method, const InstanceLabels& labels, int min_cluster_size,
+                                  std::size_t cluster_samples, std::uint64_t seed) {
+  constexpr double kExtentMargin = 2.0;  // metres around a cluster's surface points
+  constexpr double kPieceCell = 2.0;     // metres: ground-plan cells of the slot pieces
   std::mt19937_64 random(seed);
-  std::vector<std::pair<std::size_t, int>> candidates;
-  for (std::size_t v = 0; v < labels.views.size(); ++v)
-    for (int p = 0; p < static_cast<int>(labels.ids[v].total()); ++p)
-      if (labels.ids[v](p / labels.ids[v].cols, p % labels.ids[v].cols) > 0) candidates.emplace_back(v, p);
-  std::shuffle(candidates.begin(), candidates.end(), random);
-  candidates.resize(std::min(candidates.size(), cluster_samples));
+  const std::vector<ViewPixel> candidates = segmentStratifiedPixels(labels.ids, cluster_samples, random);
   CameraRayCache cache;
   std::vector<Ray> rays;
-  for (const auto& [v, p] : candidates)
-    rays.push_back(pixelRay(*labels.views[v], cache.get(*labels.views[v]->camera), p, box));
+  for (const ViewPixel& c : candidates)
+    rays.push_back(pixelRay(*labels.views[c.view], cache.get(*labels.views[c.view]->camera), c.pixel, box));
   WeightedSamples samples;
-  weightedSamples(radiance, occupancy, box, marching, rays, kMinimumSampleWeight, samples);
+  weightedSamples(*geometry.radiance, *geometry.occupancy, box, geometry.marching, rays, kMinimumSampleWeight, samples);
   Eigen::MatrixXf input, outputs;
   head.forward(samples.positions.data(), samples.geometry, input, outputs, nullptr);
-  const int dims = head.outputs();
-  PointMatrix embeddings = PointMatrix::Zero(static_cast<Eigen::Index>(rays.size()), dims);
+  // Rays that met no surface have neither an output nor a place: left out.
+  std::vector<std::size_t> hits;
   for (std::size_t r = 0; r < rays.size(); ++r)
-    for (std::uint32_t s = samples.ray_begin[r]; s < samples.ray_begin[r + 1]; ++s)
-      embeddings.row(static_cast<Eigen::Index>(r)) += samples.weights[s] * outputs.col(s).transpose();
-  HdbscanOptions hdbscan_options;
-  hdbscan_options.min_cluster_size = min_cluster_size;
-  const HdbscanResult clusters = hdbscan(embeddings, hdbscan_options);
-  const PointMatrix centroids = computeCentroids(embeddings, clusters.labels);
-  Progress::message("train instance", std::to_string(clusters.cluster_count) + " building clusters from " +
-                                          std::to_string(rays.size()) + " embeddings (HDBSCAN, min_cluster_size " +
-                                          std::to_string(min_cluster_size) + ")");
-  nlohmann::json out = nlohmann::json::array();
-  for (Eigen::Index c = 0; c < centroids.rows(); ++c) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int d = 0; d < dims; ++d) row.push_back(centroids(c, d));
-    out.push_back(row);
+    if (samples.ray_begin[r + 1] > samples.ray_begin[r]) hits.push_back(r);
+  PointMatrix rendered = PointMatrix::Zero(static_cast<Eigen::Index>(hits.size()), head.outputs());
+  std::vector<Eigen::Vector2d> surface_xy(hits.size());
+  for (std::size_t k = 0; k < hits.size(); ++k) {
+    Eigen::Vector3f surface = Eigen::Vector3f::Zero();
+    float weight_sum = 0.0f;
+    for (std::uint32_t s = samples.ray_begin[hits[k]]; s < samples.ray_begin[hits[k] + 1]; ++s) {
+      rendered.row(static_cast<Eigen::Index>(k)) += samples.weights[s] * outputs.col(s).transpose();
+      surface += samples.weights[s] * Eigen::Map<const Eigen::Vector3f>(&samples.positions[3 * s]);
+      weight_sum += samples.weights[s];
+    }
+    surface_xy[k] = box.toEnu(surface / weight_sum).head<2>();
   }
-  return out;
+  std::vector<int> clusters;
+  std::string how;
+  if (method == InstanceMethod::Contrastive) {
+    HdbscanOptions hdbscan_options;
+    hdbscan_options.min_cluster_size = min_cluster_size;
+    clusters = hdbscan(rendered, hdbscan_options).labels;
+    how = "HDBSCAN of the embeddings";
+  } else {
+    std::vector<int> slots(hits.size());
+    for (std::size_t k = 0; k < hits.size(); ++k) {
+      auto row = rendered.row(static_cast<Eigen::Index>(k));
+      row = slotProbabilities(row.data(), head.outputs()).transpose();
+      row.maxCoeff(&slots[k]);
+    }
+    clusters = splitGroupsSpatially(surface_xy, slots, kPieceCell, min_cluster_size);
+    how = "slots split on the ground plan";
+  }
+  const InstancePrototypes prototypes = InstancePrototypes::fromClusters(rendered, surface_xy, clusters, kExtentMargin);
+  Progress::message("train instance", std::to_string(prototypes.size()) + " buildings from " +
+                                          std::to_string(hits.size()) + " pixels (" + how + ", at least " +
+                                          std::to_string(min_cluster_size) + " pixels each)");
+  return prototypes.toJson();
 }
 
 }  // namespace
@@ -221,7 +242,7 @@ void trainInstance(const Scene& scene, Run& run, const TrainOptions& options) {
     defaults.method = options.instance_method;
     if (options.iterations > 0) defaults.iterations = options.iterations;
     LabelFieldConfig field;
-    field.outputs = defaults.method == InstanceMethod::Contrastive ? 8 : 64;
+    field.outputs = defaults.method == InstanceMethod::Contrastive ? 8 : 128;  // embedding dims : slots
     const nlohmann::json overrides = stageOverrides(options, "instance");
     record["field"] = merged(field.toJson(), overrides.value("field", nlohmann::json::object()));
     record["training"] = merged(defaults.toJson(), overrides.value("training", nlohmann::json::object()));
@@ -254,10 +275,9 @@ void trainInstance(const Scene& scene, Run& run, const TrainOptions& options) {
         return std::string(note);
       },
       [&](Checkpoint& checkpoint) {
-        if (config.method == InstanceMethod::Contrastive)
-          checkpoint.meta()["centroids"] = clusterEmbeddings(*geometry.radiance, *geometry.occupancy, run.box(), geometry.marching, *head, labels,
-                                                             min_cluster_size, static_cast<std::size_t>(cluster_samples),
-                                                             run.seed() + 22);
+        checkpoint.meta()["prototypes"] =
+            buildingPrototypes(geometry, run.box(), *head, config.method, labels, min_cluster_size,
+                               static_cast<std::size_t>(cluster_samples), run.seed() + 22);
       });
 }
 

@@ -56,28 +56,19 @@ TrainedFields TrainedFields::load(const Run& run) {
     const Checkpoint instance = Checkpoint::read(run.checkpointPath("instance"));
     instance.get("instance.grid", fields.instance->grid().parameters());
     instance.get("instance.network", fields.instance->network().parameters());
-    if (fields.instance_method == InstanceMethod::Contrastive && instance.meta().contains("centroids")) {
-      const auto& centroids = instance.meta().at("centroids");
-      const int dims = fields.instance->outputs();
-      fields.instance_centroids.resize(dims, static_cast<Eigen::Index>(centroids.size()));
-      for (std::size_t c = 0; c < centroids.size(); ++c)
-        for (int d = 0; d < dims; ++d) fields.instance_centroids(d, static_cast<Eigen::Index>(c)) = centroids[c][d];
-    }
+    if (!instance.meta().contains("prototypes"))
+      throw fileError(run.checkpointPath("instance"), "has no building prototypes (an older aerial_lift wrote it: train "
+                                                      "the instance stage in a new run, e.g. with --geometry-from)");
+    fields.instance_prototypes = InstancePrototypes::fromJson(instance.meta().at("prototypes"), fields.instance->outputs());
   }
   return fields;
 }
 
-std::uint32_t TrainedFields::instanceId(const float* output) const {
-  const int dims = instance->outputs();
-  const Eigen::Map<const Eigen::VectorXf> value(output, dims);
-  Eigen::Index best = 0;
-  if (instance_method == InstanceMethod::LinearAssignment) {
-    value.maxCoeff(&best);
-    return static_cast<std::uint32_t>(best + 1);
-  }
-  if (instance_centroids.cols() == 0) return 0;
-  (instance_centroids.colwise() - value).colwise().squaredNorm().minCoeff(&best);
-  return static_cast<std::uint32_t>(best + 1);
+std::uint32_t TrainedFields::instanceId(const float* output, const Eigen::Vector3f& position) const {
+  const Eigen::Vector2d xy = box.toEnu(position).head<2>();
+  if (instance_method == InstanceMethod::LinearAssignment)
+    return instance_prototypes.id(slotProbabilities(output, instance->outputs()).data(), xy);
+  return instance_prototypes.id(output, xy);
 }
 
 }  // namespace aerial_lift

@@ -90,7 +90,8 @@ PointChunk queryPoints(const TrainedFields& fields, const std::vector<const View
       }
       fields.instance->forward(building_positions.data(), building_features, input, instance_outputs, nullptr);
       tbb::parallel_for(Eigen::Index(0), m, [&](Eigen::Index k) {
-        out.building_ids[base + buildings[static_cast<std::size_t>(k)]] = fields.instanceId(instance_outputs.col(k).data());
+        out.building_ids[base + buildings[static_cast<std::size_t>(k)]] = fields.instanceId(
+            instance_outputs.col(k).data(), Eigen::Map<const Eigen::Vector3f>(&building_positions[3 * static_cast<std::size_t>(k)]));
       });
     }
     for (std::size_t i = 0; i < n; ++i) {

@@ -83,6 +83,15 @@ void expectEveryDeliverableAndTheSummary(const Demo& d) {
   EXPECT_LE(miou, 100.0);
   EXPECT_TRUE(eval["buildings"].contains("median_footprint_iou"));
   EXPECT_TRUE(eval["grouped_labels"].contains("groups"));
+  // Field figures inside the scene box (where the fields are defined) and over all pixels.
+  const double outside = eval["fields"]["labelled_pixels_outside_box_pct"];
+  EXPECT_GE(outside, 0.0);
+  EXPECT_LE(outside, 100.0);
+  for (const char* figure : {"instance_pq", "instance_pq_all_pixels"}) {
+    const double pq = eval["fields"][figure]["pq"];
+    EXPECT_GE(pq, 0.0) << figure;
+    EXPECT_LE(pq, 100.0) << figure;
+  }
 }
 
 void expectRerunSkipsDoneStages(const Demo& d) {

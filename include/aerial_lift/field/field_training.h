@@ -22,8 +22,8 @@ struct TrainOptions {
   std::string semantic_labels = "raw";  // raw | fused | gt
   std::string instance_labels = "sam";  // sam | gt | a RUN/labels folder of `group` (e.g. groups)
   InstanceMethod instance_method = InstanceMethod::Contrastive;
-  int cluster_min_size = 30;        // HDBSCAN min_cluster_size for the contrastive embeddings
-  int cluster_samples = 60000;      // building pixels of the training views whose embeddings are clustered
+  int cluster_min_size = 30;        // fewest pixels of a building prototype (HDBSCAN min_cluster_size)
+  int cluster_samples = 60000;      // building pixels of the training views (per segment) that find them
   // Optional overrides in the tiny-cuda-nn style: {"geometry": {"field": {...}, "training": {...}},
   // "semantic": {...}, "instance": {...}}.
   nlohmann::json config = nlohmann::json::object();

@@ -21,6 +21,9 @@ struct SceneBox {
   Eigen::Vector3f normalize(const Eigen::Vector3d& enu) const {
     return ((enu - min).cwiseQuotient(extent())).cast<float>();
   }
+  Eigen::Vector3d toEnu(const Eigen::Vector3f& normalised) const {
+    return min + normalised.cast<double>().cwiseProduct(extent());
+  }
   // The ray enu(t) = origin + t * direction, t in metres, clipped to the box: [t_near, t_far]
   // (t_near >= 0), or false when it misses.
   bool clip(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double& t_near, double& t_far) const;

@@ -1,13 +1,14 @@
 #pragma once
 // The fields of a run loaded from its checkpoints, for rendering and querying: the radiance field
 // with its occupancy grid, and the semantic and instance fields of the stages that are done (with
-// the instance method and, for Contrastive Lift, the cluster centroids of the embeddings).
+// the instance method and the building prototypes of the instance field).
 
 #include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "aerial_lift/field/instance_prototypes.h"
 #include "aerial_lift/field/instance_trainer.h"
 #include "aerial_lift/field/label_field.h"
 #include "aerial_lift/field/occupancy_grid.h"
@@ -25,13 +26,14 @@ struct TrainedFields {
   std::unique_ptr<LabelField> semantic;  // null until the semantic stage is done
   std::unique_ptr<LabelField> instance;  // null until the instance stage is done
   InstanceMethod instance_method = InstanceMethod::Contrastive;
-  Eigen::MatrixXf instance_centroids;    // contrastive: one column per building cluster
+  InstancePrototypes instance_prototypes;  // the buildings the instance field tells apart
   int building_class = 1;
 
   // Loads every finished stage; Error when the geometry stage is not done.
   static TrainedFields load(const Run& run);
-  // Building id of a rendered instance output (centroid or slot index + 1; 0 = none).
-  std::uint32_t instanceId(const float* output) const;
+  // Building id of an instance output at a surface point (normalised box coordinates): prototype
+  // index + 1; 0 = none.
+  std::uint32_t instanceId(const float* output, const Eigen::Vector3f& position) const;
 };
 
 // Building the fields of a stage from the record run.json keeps for it.
