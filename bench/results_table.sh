@@ -63,6 +63,16 @@ evaluate() {  # run folder -> its eval JSON next to it
     derived_run "$RUN" "$CASE/semantic_raw" semantic instance
     "$AL" --quiet train "$SCENE" --run "$CASE/semantic_raw" --stage semantic --semantic-labels raw
     evaluate "$CASE/semantic_raw"
+    # Capacity checks: the semantic field, then each instance field, on the true labels.
+    derived_run "$RUN" "$CASE/semantic_gt" semantic instance
+    "$AL" --quiet train "$SCENE" --run "$CASE/semantic_gt" --stage semantic --semantic-labels gt
+    evaluate "$CASE/semantic_gt"
+    for method in contrastive assignment; do
+      derived_run "$CASE/semantic_gt" "$CASE/instance_${method}_gt"
+      "$AL" --quiet train "$SCENE" --run "$CASE/instance_${method}_gt" --stage instance \
+        --instance-method "$method" --instance-labels gt
+      evaluate "$CASE/instance_${method}_gt"
+    done
     for method in contrastive assignment; do
       for labels in sam filtered groups; do
         derived_run "$RUN" "$CASE/instance_${method}_$labels" instance
@@ -96,7 +106,10 @@ rows = [  # (table, row label, file, json path)
     ("Tab. 3 semantic field", "2-D mIoU, field on fused labels", "run", ("fields", "semantic", "miou")),
     ("Tab. 3 semantic field", "3-D mIoU, field on raw labels", "semantic_raw", ("points", "semantic", "miou")),
     ("Tab. 3 semantic field", "3-D mIoU, field on fused labels", "run", ("points", "semantic", "miou")),
+    ("Tab. 3 semantic field", "2-D mIoU, field on true labels", "semantic_gt", ("fields", "semantic", "miou")),
 ]
+for method in ("contrastive", "assignment"):
+    rows.append(("Tab. 4 instances", f"PQ^scene 2-D, {method}, true building ids", f"instance_{method}_gt", ("fields", "instance_pq", "pq")))
 for method in ("contrastive", "assignment"):
     for labels, name in (("sam", "SAM masks"), ("filtered", "+ geometry filter"), ("groups", "+ filter + cross-view")):
         rows.append(("Tab. 5 instances", f"PQ^scene 2-D, {method}, {name}", f"instance_{method}_{labels}", ("fields", "instance_pq", "pq")))

@@ -127,7 +127,12 @@ void runDemo(const DemoOptions& o) {
   });
   clock.run("train semantic (fused labels)", run.stageDone("semantic"), [&] { trainSemantic(scene, run, train); });
   clock.run("group instance masks", run.stageDone("group:groups"), [&] { groupInstanceLabels(scene, run, {}); });
-  clock.run("train instance (grouped)", run.stageDone("instance"), [&] { trainInstance(scene, run, train); });
+  // The grouped masks are kept where the segmenter itself says building: on the small preset that
+  // scored PQ 61.4 against 54.4 for the fused labels' wider building areas, which let masks spill over.
+  TrainOptions instance_training = train;
+  instance_training.semantic_labels = "raw";
+  clock.run("train instance (grouped)", run.stageDone("instance"),
+            [&] { trainInstance(scene, run, instance_training); });
   clock.run("query dense points", run.stageDone("query"), [&] { queryRun(scene, run); });
   clock.run("analyse buildings", false, [&] { analyseRun(run, scene); });
   clock.run("eval", false, [&] { writeJsonFile(run.evalPath(), evaluateScene(scene, &run)); });
