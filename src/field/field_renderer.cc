@@ -48,8 +48,7 @@ void FieldRenderer::renderRays(const std::vector<Ray>& rays, RayOutputs& out) co
       out.rgb[o] = colour + (1.0f - samples.opacity[r]) * background;
       out.t[o] = weight_sum > 0 ? t / weight_sum : 0.0f;
       if (fields_.semantic) {
-        Eigen::VectorXf rendered = Eigen::VectorXf::Zero(logits.rows());
-        for (std::uint32_t s = begin; s < end; ++s) rendered += samples.weights[s] * logits.col(s);
+        const Eigen::VectorXf rendered = compositeAlongRay(samples, logits, r);
         const Eigen::VectorXf e = (rendered.array() - rendered.maxCoeff()).exp();
         Eigen::Index best;
         (e / e.sum()).maxCoeff(&best);
@@ -57,13 +56,8 @@ void FieldRenderer::renderRays(const std::vector<Ray>& rays, RayOutputs& out) co
         out.confidence[o] = end > begin ? e[best] / e.sum() : 0.0f;
       }
       if (fields_.instance && (!fields_.semantic || out.label[o] == fields_.building_class) && end > begin) {
-        Eigen::VectorXf rendered = Eigen::VectorXf::Zero(instance_outputs.rows());
-        Eigen::Vector3f surface = Eigen::Vector3f::Zero();
-        for (std::uint32_t s = begin; s < end; ++s) {
-          rendered += samples.weights[s] * instance_outputs.col(s);
-          surface += samples.weights[s] * Eigen::Map<const Eigen::Vector3f>(&samples.positions[3 * s]);
-        }
-        out.instance[o] = fields_.instanceId(rendered.data(), surface / weight_sum);
+        const Eigen::VectorXf rendered = compositeAlongRay(samples, instance_outputs, r);
+        out.instance[o] = fields_.instanceId(rendered.data(), surfacePoint(samples, r));
       }
     });
   }

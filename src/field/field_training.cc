@@ -198,14 +198,8 @@ nlohmann::json buildingPrototypes(const TrainedFields& geometry, const SceneBox&
   PointMatrix rendered = PointMatrix::Zero(static_cast<Eigen::Index>(hits.size()), head.outputs());
   std::vector<Eigen::Vector2d> surface_xy(hits.size());
   for (std::size_t k = 0; k < hits.size(); ++k) {
-    Eigen::Vector3f surface = Eigen::Vector3f::Zero();
-    float weight_sum = 0.0f;
-    for (std::uint32_t s = samples.ray_begin[hits[k]]; s < samples.ray_begin[hits[k] + 1]; ++s) {
-      rendered.row(static_cast<Eigen::Index>(k)) += samples.weights[s] * outputs.col(s).transpose();
-      surface += samples.weights[s] * Eigen::Map<const Eigen::Vector3f>(&samples.positions[3 * s]);
-      weight_sum += samples.weights[s];
-    }
-    surface_xy[k] = box.toEnu(surface / weight_sum).head<2>();
+    rendered.row(static_cast<Eigen::Index>(k)) = compositeAlongRay(samples, outputs, hits[k]).transpose();
+    surface_xy[k] = box.toEnu(surfacePoint(samples, hits[k])).head<2>();
   }
   std::vector<int> clusters;
   std::string how;

@@ -109,9 +109,7 @@ LabelStepStatistics InstanceTrainer::step() {
   const std::size_t n = rays.size();
   auto render = [&](const Eigen::MatrixXf& per_sample) {
     Eigen::MatrixXf rendered = Eigen::MatrixXf::Zero(dims, static_cast<Eigen::Index>(n));
-    for (std::size_t r = 0; r < n; ++r)
-      for (std::uint32_t s = samples.ray_begin[r]; s < samples.ray_begin[r + 1]; ++s)
-        rendered.col(static_cast<Eigen::Index>(r)) += samples.weights[s] * per_sample.col(s);
+    for (std::size_t r = 0; r < n; ++r) rendered.col(static_cast<Eigen::Index>(r)) = compositeAlongRay(samples, per_sample, r);
     return rendered;
   };
   const Eigen::MatrixXf rendered = render(outputs);

@@ -70,8 +70,7 @@ LabelStepStatistics SemanticTrainer::step() {
   tbb::combinable<Sums> sums;
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t r) {
     const std::uint32_t begin = samples.ray_begin[r], end = samples.ray_begin[r + 1];
-    Eigen::VectorXf rendered = Eigen::VectorXf::Zero(classes);
-    for (std::uint32_t s = begin; s < end; ++s) rendered += samples.weights[s] * logits.col(s);
+    const Eigen::VectorXf rendered = compositeAlongRay(samples, logits, r);
     const Eigen::VectorXf p = (rendered.array() - rendered.maxCoeff()).exp();
     const Eigen::VectorXf probability = p / p.sum();
     const int label = pixels_[chosen[r]].label;

@@ -59,7 +59,12 @@ TrainedFields TrainedFields::load(const Run& run) {
     if (!instance.meta().contains("prototypes"))
       throw fileError(run.checkpointPath("instance"), "has no building prototypes (an older aerial_lift wrote it: train "
                                                       "the instance stage in a new run, e.g. with --geometry-from)");
-    fields.instance_prototypes = InstancePrototypes::fromJson(instance.meta().at("prototypes"), fields.instance->outputs());
+    try {
+      fields.instance_prototypes =
+          InstancePrototypes::fromJson(instance.meta().at("prototypes"), fields.instance->outputs());
+    } catch (const std::exception& e) {  // malformed prototypes: name the checkpoint
+      throw fileError(run.checkpointPath("instance"), e.what());
+    }
   }
   return fields;
 }

@@ -47,4 +47,21 @@ void weightedSamples(const RadianceField& field, const OccupancyGrid& occupancy,
   });
 }
 
+Eigen::VectorXf compositeAlongRay(const WeightedSamples& samples, const Eigen::MatrixXf& per_sample, std::size_t ray) {
+  Eigen::VectorXf composite = Eigen::VectorXf::Zero(per_sample.rows());
+  for (std::uint32_t s = samples.ray_begin[ray]; s < samples.ray_begin[ray + 1]; ++s)
+    composite += samples.weights[s] * per_sample.col(s);
+  return composite;
+}
+
+Eigen::Vector3f surfacePoint(const WeightedSamples& samples, std::size_t ray) {
+  Eigen::Vector3f surface = Eigen::Vector3f::Zero();
+  float weight_sum = 0.0f;
+  for (std::uint32_t s = samples.ray_begin[ray]; s < samples.ray_begin[ray + 1]; ++s) {
+    surface += samples.weights[s] * Eigen::Map<const Eigen::Vector3f>(&samples.positions[3 * s]);
+    weight_sum += samples.weights[s];
+  }
+  return surface / weight_sum;
+}
+
 }  // namespace aerial_lift

@@ -12,6 +12,7 @@
 
 #include "aerial_lift/analytics/inventory_io.h"
 #include "aerial_lift/core/json_file.h"
+#include "aerial_lift/field/checkpoint.h"
 #include "aerial_lift/geo/crs_transform.h"
 #include "aerial_lift/pointcloud/las_reader.h"
 #include "aerial_lift/pointcloud/ply_reader.h"
@@ -136,6 +137,21 @@ void expectBadExportsToBeOneLineErrorsThatWriteNothing(const Demo& d) {
   EXPECT_EQ(left, 0u) << "nothing half-written";
 }
 
+void expectCorruptPrototypesToBeAOneLineErrorNamingTheCheckpoint(const Demo& d) {
+  const testing::TempDir dir;
+  const fs::path run = dir / "run";
+  fs::copy(d.root / "run", run, fs::copy_options::recursive);
+  Checkpoint instance = Checkpoint::read(run / "checkpoints" / "instance.ckpt");
+  instance.meta()["prototypes"] = nlohmann::json::array({{{"centroid", {1.0}}}});  // no extent, short centroid
+  instance.write(run / "checkpoints" / "instance.ckpt");
+  const auto result = runAerialLift(
+      {"--quiet", "render", (d.root / "scene").string(), "--run", run.string(), "--out", (dir / "images").string()});
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(testing::countLines(result.err), 1) << result.err;
+  EXPECT_NE(result.err.find("instance.ckpt"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(dir / "images"));
+}
+
 TEST(Demo, WholeChainOnTheTinyCity) {
   Demo d;
   d.result = runAerialLift({"demo", "--preset", "tiny", "--iters", "40", "--out", d.root.string()});
@@ -144,6 +160,7 @@ TEST(Demo, WholeChainOnTheTinyCity) {
   expectRerunSkipsDoneStages(d);
   expectExportsInEveryCrs(d);
   expectBadExportsToBeOneLineErrorsThatWriteNothing(d);
+  expectCorruptPrototypesToBeAOneLineErrorNamingTheCheckpoint(d);
 }
 
 TEST(Analyse, RunWithoutQueryIsAClearError) {

@@ -33,4 +33,11 @@ void weightedSamples(const RadianceField& field, const OccupancyGrid& occupancy,
                      const MarchingConfig& marching, const std::vector<Ray>& rays, float min_weight,
                      WeightedSamples& out);
 
+// A per-sample output (one column per sample) composited along ray `ray`: the sum of w_i * output_i.
+Eigen::VectorXf compositeAlongRay(const WeightedSamples& samples, const Eigen::MatrixXf& per_sample, std::size_t ray);
+
+// Where ray `ray` meets the surface: its samples' normalised positions averaged by weight (the ray
+// must have samples).
+Eigen::Vector3f surfacePoint(const WeightedSamples& samples, std::size_t ray);
+
 }  // namespace aerial_lift
