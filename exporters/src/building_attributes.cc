@@ -5,7 +5,12 @@
 namespace aerial_lift {
 namespace {
 
-double roundTo(double value, double step) { return std::round(value / step) * step; }
+// Rounded to a decimal step (0.001, 1e-9): dividing by the exact power of ten gives the double
+// nearest the decimal, so that text formats print 11.825, not 11.825000000000001.
+double roundTo(double value, double step) {
+  const double scale = std::round(1.0 / step);
+  return std::round(value * scale) / scale;
+}
 
 AttributeValue real(double value, double step) {
   if (!std::isfinite(value)) return std::monostate{};
@@ -22,6 +27,7 @@ AttributeValue text(const std::string& value) {
 const std::vector<BuildingAttribute>& buildingAttributes() {
   static const std::vector<BuildingAttribute> attributes = {
       {"building_id", AttributeType::Integer, "building instance id"},
+      {"footprint_id", AttributeType::Text, "id of the official footprint that gave the outline (none: outline from the points)"},
       {"ground_z", AttributeType::Real,
        "ground height, 5th percentile of the ground points within 4 m of the footprint (m, CRS vertical)"},
       {"roof_z_min", AttributeType::Real, "lowest roof point (m, CRS vertical)"},
@@ -54,6 +60,7 @@ std::vector<AttributeValue> buildingAttributeValues(const Building& building,
   };
   return {
       static_cast<std::int64_t>(building.id),
+      text(building.footprint_id),
       vertical(building.ground_z),
       vertical(building.roof_z_min),
       vertical(building.roof_z_50p),

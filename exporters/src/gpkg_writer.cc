@@ -27,7 +27,7 @@ class GeoPackageBuilder {
   GeoPackageBuilder(const std::filesystem::path& destination, const BuildingExportContext& context)
       : destination_(destination), context_(context) {
     if (context.crs.projected()) {
-      if (srs_.importFromEPSG(context.crs.epsg) != OGRERR_NONE) fail("cannot define " + context.crs.code());
+      if (srs_.SetFromUserInput(context.crs.code().c_str()) != OGRERR_NONE) fail("cannot define " + context.crs.code());
     } else if (srs_.importFromWkt(context.crs.wkt1.c_str()) != OGRERR_NONE) {
       fail("cannot read the WKT of " + context.crs.name);
     }

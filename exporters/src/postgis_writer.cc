@@ -146,10 +146,12 @@ class TableWriter {
   void prepareTable() {
     requirePostgis();
     const Result exists = connection_.execute("SELECT to_regclass($1) IS NOT NULL", {table_});
-    if (std::string(PQgetvalue(exists.get(), 0, 0)) == "t")
+    if (std::string(PQgetvalue(exists.get(), 0, 0)) == "t") {
       requireSrid();
-    else
+      addNewAttributeColumns();
+    } else {
       create();
+    }
   }
 
   void replaceRun(const std::string& run_id, const std::string& software,
@@ -201,6 +203,13 @@ class TableWriter {
                        ", this export is SRID " + srid_ + ": choose another table");
   }
 
+  // A table written by an older version lacks the attributes added since.
+  void addNewAttributeColumns() {
+    for (const BuildingAttribute& attribute : buildingAttributes())
+      connection_.execute("ALTER TABLE " + table_ + " ADD COLUMN IF NOT EXISTS " + attribute.name + " " +
+                          sqlType(attribute.type));
+  }
+
   void create() {
     std::string columns = "run_id text NOT NULL";
     for (const BuildingAttribute& attribute : buildingAttributes())
@@ -250,7 +259,7 @@ void writePostgis(const std::string& dsn, const BuildingExportContext& context,
   Connection connection(dsn, target);
   connection.execute("BEGIN");
   connection.execute("SET LOCAL lock_timeout = '30s'");
-  TableWriter writer(connection, table, context.crs.projected() ? context.crs.epsg : 0);
+  TableWriter writer(connection, table, context.crs.projected() ? context.crs.horizontal_epsg : 0);
   writer.prepareTable();
   writer.replaceRun(context.run_id, context.software, buildings);
   connection.execute("COMMIT");

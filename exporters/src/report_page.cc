@@ -167,6 +167,21 @@ const char* const kScript = R"JS(
     }
   }
 
+  function renderSkippedFootprints() {
+    const skipped = data.skipped_footprints || [];
+    if (!skipped.length) return;
+    document.getElementById('skipped-card').hidden = false;
+    const table = document.getElementById('skipped-table');
+    const head = element('tr');
+    for (const name of ['footprint_id', 'building points', 'why']) head.appendChild(element('th', {}, name));
+    table.appendChild(head);
+    for (const s of skipped) {
+      const row = element('tr', { 'data-footprint-id': s.footprint_id });
+      for (const value of [s.footprint_id, String(s.points), s.reason]) row.appendChild(element('td', {}, value));
+      table.appendChild(row);
+    }
+  }
+
   const mapPaths = new Map();
   const tableRows = new Map();
   function select(id, scroll) {
@@ -368,6 +383,7 @@ const char* const kScript = R"JS(
   renderHistogram('height-histogram', 'height', 'Height (m)');
   renderHistogram('area-histogram', 'footprint_area_m2', 'Footprint area (m\u00b2)');
   renderTable();
+  renderSkippedFootprints();
 })();
 )JS";
 
@@ -404,6 +420,8 @@ std::string reportPage(const std::string& title, const std::string& data_json) {
          "<section class=\"card\"><h2>Buildings</h2><p class=\"note\">Click a column to sort; "
          "ground_z and roof_z_* are heights of the CRS's vertical (ellipsoidal for UTM).</p>"
          "<div class=\"table-wrap\"><table id=\"inventory-table\"></table></div></section>\n" +
+         "<section class=\"card\" id=\"skipped-card\" hidden><h2>Official footprints without a building</h2>"
+         "<div class=\"table-wrap\"><table id=\"skipped-table\"></table></div></section>\n" +
          "<script type=\"application/json\" id=\"inventory-data\">" + data_json + "</script>\n" +
          "<script>" + kScript + "</script>\n</body>\n</html>\n";
 }

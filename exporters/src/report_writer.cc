@@ -54,6 +54,13 @@ std::string scriptSafe(const std::string& json) {
   return safe;
 }
 
+nlohmann::json skippedFootprints(const BuildingInventory& inventory) {
+  nlohmann::json skipped = nlohmann::json::array();
+  for (const SkippedFootprint& s : inventory.skipped)
+    skipped.push_back({{"footprint_id", s.footprint_id}, {"points", s.points}, {"reason", s.reason}});
+  return skipped;
+}
+
 }  // namespace
 
 void writeReport(const std::filesystem::path& path, const BuildingExportContext& context) {
@@ -87,6 +94,7 @@ void writeReport(const std::filesystem::path& path, const BuildingExportContext&
       {"origin", {origin.x(), origin.y()}},
       {"columns", columns},
       {"buildings", features},
+      {"skipped_footprints", skippedFootprints(context.inventory)},
       {"metrics", context.metrics.is_object() ? context.metrics : nlohmann::json::object()}};
   const std::string title =
       "Building inventory" + (context.run_id.empty() ? std::string() : " \u2014 " + context.run_id);

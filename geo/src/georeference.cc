@@ -109,19 +109,18 @@ Crs parseCrsRequest(const std::string& request, const GeodeticPoint& origin) {
   const std::string lower = lowercase(request);
   if (lower == "utm") return utmCrsOfOrigin(origin);
   if (lower == "enu") return localEnuCrs(origin);
-  const std::string prefix = "epsg:";
-  const std::string digits = lower.rfind(prefix, 0) == 0 ? lower.substr(prefix.size()) : "";
-  if (!digits.empty() && digits.size() <= 9 &&
-      std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c); })) {
-    const int epsg = std::stoi(digits);
-    const int zone = epsg % 100;
-    if ((epsg / 100 == 326 || epsg / 100 == 327) && zone >= 1 && zone <= 60)
-      return utmCrs(zone, epsg / 100 == 326);
+  std::string problem = "not a CRS name";
+  if (lower.rfind("epsg:", 0) == 0) {
+    try {
+      return crsFromDefinition(request);
+    } catch (const Error& e) {
+      problem = e.what();
+    }
   }
-  throw Error("unsupported CRS \"" + request +
-              "\": supported are EPSG:32601 to EPSG:32660 (WGS 84 / UTM north), EPSG:32701 to "
-              "EPSG:32760 (WGS 84 / UTM south), \"utm\" (the UTM zone of the origin) and \"enu\" "
-              "(local East-North-Up)");
+  throw Error("unsupported CRS \"" + request + "\" (" + problem +
+              "): supported are EPSG:n (any projected CRS in metres, e.g. EPSG:32650 for WGS 84 / UTM "
+              "50N or EPSG:7415 for RD New + NAP height), EPSG:h+v (a projected CRS with a vertical one), "
+              "\"utm\" (the UTM zone of the origin) and \"enu\" (local East-North-Up)");
 }
 
 }  // namespace
@@ -161,10 +160,10 @@ Georeference Georeference::fromJson(const json& geo, const std::string& source) 
   return Georeference(origin, model_to_enu, std::move(forced_crs), source);
 }
 
-Georeference Georeference::atOrigin(double lat, double lon, double height) {
+Georeference Georeference::atOrigin(double lat, double lon, double height, std::optional<Crs> crs) {
   const std::string source = "georeference";
   json geo = {{"origin", {{"lat", lat}, {"lon", lon}, {"height", height}}}};
-  return Georeference(parseOrigin(geo, source), Similarity3::identity(), std::nullopt, source);
+  return Georeference(parseOrigin(geo, source), Similarity3::identity(), std::move(crs), source);
 }
 
 json Georeference::toJson() const {

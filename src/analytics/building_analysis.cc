@@ -66,7 +66,9 @@ class BuildingAnalyser {
                    const BuildingAnalysisOptions& options)
       : points_(points), ground_(ground), georeference_(georeference), options_(options) {}
 
-  std::optional<Building> analyse(std::uint32_t id, const std::vector<std::size_t>& indices) const {
+  // The building, or nullopt with the reason in `failure`.
+  std::optional<Building> analyse(std::uint32_t id, const std::vector<std::size_t>& indices,
+                                  const GivenFootprint* given, std::string& failure) const {
     std::vector<Eigen::Vector3d> positions;
     std::vector<Eigen::Vector3f> normals;
     for (std::size_t i : indices) {
@@ -85,13 +87,17 @@ class BuildingAnalyser {
       if (is_roof(normals[k])) roof_xy.push_back(positions[k].head<2>());
     }
     const double spacing = roof_xy.size() >= 10 ? pointSpacing(roof_xy) : pointSpacing(all_xy);
-    if (!(spacing > 0)) return std::nullopt;
+    if (!(spacing > 0)) {
+      failure = "its points have no spacing (all at one place)";
+      return std::nullopt;
+    }
     {
       std::vector<Eigen::Vector3d> kept;
       std::vector<Eigen::Vector3f> kept_normals;
       for (std::size_t k : supportedPoints(positions, options_.isolated_radius_scale * spacing, options_.isolated_neighbours))
         kept.push_back(positions[k]), kept_normals.push_back(normals[k]);
-      positions.swap(kept), normals.swap(kept_normals);
+      // A given outline keeps a sparse roof whole rather than lose it to the outlier test.
+      if (!given || kept.size() >= 3) positions.swap(kept), normals.swap(kept_normals);
     }
     all_xy.clear();
     std::vector<std::size_t> roof_candidates;
@@ -102,8 +108,16 @@ class BuildingAnalyser {
     Building building;
     building.id = id;
     building.n_points = indices.size();
-    building.footprint = extractFootprint(all_xy, spacing, options_.footprint);
-    if (building.footprint.empty()) return std::nullopt;
+    if (given) {
+      building.footprint = given->outline;
+      building.footprint_id = given->id;
+    } else {
+      building.footprint = extractFootprint(all_xy, spacing, options_.footprint);
+    }
+    if (building.footprint.empty()) {
+      failure = "its points make no footprint";
+      return std::nullopt;
+    }
 
     // Roof points: non-facade points inside the footprint that agree with their neighbours.
     std::vector<Eigen::Vector3d> roof;
@@ -115,7 +129,10 @@ class BuildingAnalyser {
       for (std::size_t k = 0; k < positions.size(); ++k)
         if (contains(building.footprint, positions[k].head<2>())) roof.push_back(positions[k]), roof_normals.push_back(normals[k]);
     }
-    if (roof.size() < 3) return std::nullopt;
+    if (roof.size() < 3) {
+      failure = "fewer than 3 roof points inside the footprint";
+      return std::nullopt;
+    }
     {
       std::vector<Eigen::Vector3d> kept;
       std::vector<Eigen::Vector3f> kept_normals;
@@ -123,14 +140,24 @@ class BuildingAnalyser {
         kept.push_back(roof[k]), kept_normals.push_back(roof_normals[k]);
       if (kept.size() >= 3) roof.swap(kept), roof_normals.swap(kept_normals);
     }
+    // The roof percentiles: of the outlier-free roof points, or, under a given outline, of every
+    // building point inside it (3DBAG's b3_h_dak_*: the official building's points as they are).
     std::vector<double> roof_z;
-    for (const Eigen::Vector3d& p : roof) roof_z.push_back(p.z());
+    if (given)
+      for (std::size_t i : indices) roof_z.push_back(points_.positions[i].z());
+    else
+      for (const Eigen::Vector3d& p : roof) roof_z.push_back(p.z());
 
     building.ground_z = groundHeight(building.footprint, positions);
     const double roof_z_70p = percentile(roof_z, 70.0);
     auto lod12 = lod12Mesh(building.footprint, building.ground_z, roof_z_70p, options_.lod12_min_height_m);
     if (!lod12) {
-      // Cannot happen for a valid, separated footprint; a convex footprint always extrudes.
+      // Cannot happen for a valid, separated footprint; a convex footprint always extrudes. A given
+      // outline is not replaced.
+      if (given) {
+        failure = "its outline does not extrude into a closed LoD1.2 solid";
+        return std::nullopt;
+      }
       building.footprint = convexHullOf(building.footprint);
       if (building.footprint.empty()) return std::nullopt;
       lod12 = lod12Mesh(building.footprint, building.ground_z, roof_z_70p, options_.lod12_min_height_m);
@@ -196,7 +223,8 @@ class BuildingAnalyser {
 }  // namespace
 
 BuildingInventory analyseBuildings(const PointChunk& points, const ClassTable& classes,
-                                   const Georeference& georeference, const BuildingAnalysisOptions& options) {
+                                   const Georeference& georeference, const BuildingAnalysisOptions& options,
+                                   const GivenFootprints& given) {
   if (points.classes.size() != points.size())
     throw Error("building analysis: the points carry no classes");
   if (points.building_ids.size() != points.size())
@@ -215,23 +243,41 @@ BuildingInventory analyseBuildings(const PointChunk& points, const ClassTable& c
     if (c == building_class && points.building_ids[i] != 0) by_id[points.building_ids[i]].push_back(i);
     else if (c == ground_class) ground_points.push_back(points.positions[i]);
   }
+  BuildingInventory inventory;
+  const auto givenFor = [&](std::uint32_t id) -> const GivenFootprint* {
+    const auto found = given.find(id);
+    return found == given.end() ? nullptr : &found->second;
+  };
+  const auto skip = [&](const GivenFootprint& footprint, std::size_t count, const std::string& reason) {
+    inventory.skipped.push_back({footprint.id, count, reason});
+  };
+  for (const auto& [id, footprint] : given)
+    if (!by_id.count(id)) skip(footprint, 0, "no building points inside");
   std::vector<std::pair<std::uint32_t, const std::vector<std::size_t>*>> work;
-  for (const auto& [id, indices] : by_id)
-    if (indices.size() >= options.min_points) work.emplace_back(id, &indices);
+  for (const auto& [id, indices] : by_id) {
+    const GivenFootprint* footprint = givenFor(id);
+    const std::size_t needed = footprint ? options.min_footprint_points : options.min_points;
+    if (indices.size() >= needed) work.emplace_back(id, &indices);
+    else if (footprint)
+      skip(*footprint, indices.size(),
+           std::to_string(indices.size()) + " building points inside, fewer than " + std::to_string(needed));
+  }
 
   const GroundPoints ground(std::move(ground_points));
   const BuildingAnalyser analyser(points, ground, georeference, options);
   std::vector<std::optional<Building>> results(work.size());
+  std::vector<std::string> failures(work.size());
   Progress progress("buildings", work.size(), "buildings");
   tbb::parallel_for(std::size_t{0}, work.size(), [&](std::size_t k) {
-    results[k] = analyser.analyse(work[k].first, *work[k].second);
+    results[k] = analyser.analyse(work[k].first, *work[k].second, givenFor(work[k].first), failures[k]);
     progress.advance();
   });
   progress.finish();
 
-  BuildingInventory inventory;
-  for (auto& result : results)
-    if (result) inventory.buildings.push_back(std::move(*result));
+  for (std::size_t k = 0; k < work.size(); ++k) {
+    if (results[k]) inventory.buildings.push_back(std::move(*results[k]));
+    else if (const GivenFootprint* footprint = givenFor(work[k].first)) skip(*footprint, work[k].second->size(), failures[k]);
+  }
   return inventory;
 }
 

@@ -13,7 +13,7 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kType = "aerial_lift building inventory";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: footprint ids and skipped footprints
 
 const char* surfaceName(SurfaceType surface) {
   switch (surface) {
@@ -52,6 +52,7 @@ json buildingToJson(const Building& b) {
                       {"area_m2", p.area_m2},
                       {"points", p.points}});
   return {{"id", b.id},
+          {"footprint_id", b.footprint_id},
           {"footprint", footprint},
           {"ground_z", b.ground_z},
           {"roof_z_min", b.roof_z_min},
@@ -163,6 +164,7 @@ class Reader {
   Building building(const json& value, const std::string& where) const {
     Building b;
     b.id = static_cast<std::uint32_t>(count(member(value, "id", where), where + ".id", std::numeric_limits<std::uint32_t>::max()));
+    b.footprint_id = text(member(value, "footprint_id", where), where + ".footprint_id");
     const json& footprint = array(member(value, "footprint", where), where + ".footprint");
     for (std::size_t p = 0; p < footprint.size(); ++p) {
       const std::string at = where + ".footprint[" + std::to_string(p) + "]";
@@ -206,6 +208,14 @@ class Reader {
     return b;
   }
 
+  SkippedFootprint skipped(const json& value, const std::string& where) const {
+    SkippedFootprint s;
+    s.footprint_id = text(member(value, "footprint_id", where), where + ".footprint_id");
+    s.points = count(member(value, "points", where), where + ".points", std::numeric_limits<std::uint64_t>::max());
+    s.reason = text(member(value, "reason", where), where + ".reason");
+    return s;
+  }
+
  private:
   std::string source_;
 };
@@ -215,7 +225,11 @@ class Reader {
 json inventoryToJson(const BuildingInventory& inventory) {
   json buildings = json::array();
   for (const Building& b : inventory.buildings) buildings.push_back(buildingToJson(b));
-  return {{"type", kType}, {"version", kVersion}, {"frame", "ENU metres"}, {"buildings", buildings}};
+  json skipped = json::array();
+  for (const SkippedFootprint& s : inventory.skipped)
+    skipped.push_back({{"footprint_id", s.footprint_id}, {"points", s.points}, {"reason", s.reason}});
+  return {{"type", kType}, {"version", kVersion}, {"frame", "ENU metres"}, {"buildings", buildings},
+          {"skipped_footprints", skipped}};
 }
 
 BuildingInventory inventoryFromJson(const json& value, const std::string& source_for_errors) {
@@ -229,6 +243,9 @@ BuildingInventory inventoryFromJson(const json& value, const std::string& source
   const json& buildings = reader.array(reader.member(value, "buildings", "inventory"), "inventory.buildings");
   for (std::size_t i = 0; i < buildings.size(); ++i)
     inventory.buildings.push_back(reader.building(buildings[i], "building " + std::to_string(i)));
+  const json& skipped = reader.array(reader.member(value, "skipped_footprints", "inventory"), "inventory.skipped_footprints");
+  for (std::size_t i = 0; i < skipped.size(); ++i)
+    inventory.skipped.push_back(reader.skipped(skipped[i], "skipped footprint " + std::to_string(i)));
   return inventory;
 }
 

@@ -17,6 +17,7 @@
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/fusion/instance_grouping.h"
 #include "aerial_lift/fusion/semantic_fusion.h"
+#include "aerial_lift/lift/run_frame.h"
 #include "aerial_lift/lift/run_query.h"
 #include "aerial_lift/scene/scene.h"
 #include "aerial_lift/synth/synth_scene.h"
@@ -134,7 +135,7 @@ void runDemo(const DemoOptions& o) {
   clock.run("train instance (grouped)", run.stageDone("instance"),
             [&] { trainInstance(scene, run, instance_training); });
   clock.run("query dense points", run.stageDone("query"), [&] { queryRun(scene, run); });
-  clock.run("analyse buildings", false, [&] { analyseRun(run, scene); });
+  clock.run("analyse buildings", false, [&] { analyseRun(run, {scene.georeference(), scene.classes()}); });
   clock.run("eval", false, [&] { writeJsonFile(run.evalPath(), evaluateScene(scene, &run)); });
 
   struct Deliverable {
@@ -150,8 +151,9 @@ void runDemo(const DemoOptions& o) {
   fs::create_directories(exports);
   std::vector<std::string> written;
   clock.run("export", false, [&] {
-    for (const Deliverable& d : deliverables) written.push_back(exportRun(run, scene, {d.format, d.path.string(), ""}));
-    if (!o.dsn.empty()) written.push_back(exportRun(run, scene, {"postgis", o.dsn, ""}));
+    const RunFrame frame{scene.georeference(), scene.classes()};
+    for (const Deliverable& d : deliverables) written.push_back(exportRun(run, frame, {d.format, d.path.string(), ""}));
+    if (!o.dsn.empty()) written.push_back(exportRun(run, frame, {"postgis", o.dsn, ""}));
   });
 
   printSummary(readJsonFile(run.evalPath()));

@@ -5,7 +5,7 @@
 
 #include "aerial_lift/core/progress.h"
 #include "aerial_lift/field/run.h"
-#include "aerial_lift/scene/scene.h"
+#include "aerial_lift/lift/run_frame.h"
 #include "command.h"
 #include "run_export.h"
 
@@ -23,12 +23,12 @@ void setupExport(CLI::App& app, const GlobalOptions&) {
                       "\"host=localhost dbname=gis\")")
       ->required();
   command->add_option("--crs", o->second.crs,
-                      "Output CRS: utm (the origin's zone), enu (local), EPSG:326zz/327zz; default: geo.json's crs, else utm");
+                      "Output CRS: EPSG:n (any projected CRS in metres), EPSG:h+v, utm (the origin's zone) or enu (local); "
+                      "default: geo.json's crs, else utm (runs from point files: the input's)");
   command->add_option("--table", o->second.table, "PostGIS table (created when missing)");
   command->callback([o] {
     Run run = Run::open(o->first);
-    const Scene scene = Scene::open(run.sceneFolder(), {false});
-    Progress::message("export", exportRun(run, scene, o->second));
+    Progress::message("export", exportRun(run, openRunFrame(run), o->second));
   });
 }
 

@@ -16,8 +16,8 @@
 #include "aerial_lift/exporters/report_writer.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/lift/labelled_points.h"
+#include "aerial_lift/lift/run_frame.h"
 #include "aerial_lift/pointcloud/ply_reader.h"
-#include "aerial_lift/scene/scene.h"
 #include "run_inventory.h"
 
 namespace aerial_lift::cli {
@@ -31,22 +31,22 @@ std::string lowercase(std::string text) {
   return text;
 }
 
-std::string exportPointsOfRun(const Run& run, const Scene& scene, const std::string& format, const fs::path& out,
+std::string exportPointsOfRun(const Run& run, const RunFrame& frame, const std::string& format, const fs::path& out,
                               const Crs& crs) {
   const fs::path labelled = labelledPointsPath(run);
   if (!fs::exists(labelled)) throw fileError(labelled, "not found: run query first");
   PlyReader points(labelled);
   const auto writer = makePointWriter(format);
-  const PointExportSummary summary = exportPoints(points, scene.georeference(), crs, *writer, out, scene.classes());
+  const PointExportSummary summary = exportPoints(points, frame.georeference, crs, *writer, out, frame.classes);
   return std::to_string(summary.points) + " points to " + out.string() + " (" + crs.code() + ")";
 }
 
-std::string exportBuildingsOfRun(Run& run, const Scene& scene, const std::string& format,
+std::string exportBuildingsOfRun(Run& run, const RunFrame& frame, const std::string& format,
                                  const ExportRequest& request, const Crs& crs) {
-  const BuildingInventory inventory = runInventory(run, scene);
+  const BuildingInventory inventory = runInventory(run, frame);
   nlohmann::json metrics = nlohmann::json::object();
   if (fs::exists(run.evalPath())) metrics = readJsonFile(run.evalPath());
-  const BuildingExportContext context{inventory, scene.georeference(), crs,
+  const BuildingExportContext context{inventory, frame.georeference, crs,
                                       fs::weakly_canonical(run.folder()).filename().string(), metrics, ""};
   const fs::path out = request.out;
   if (format == "meshes") {
@@ -74,14 +74,14 @@ std::vector<std::string> exportFormats() {
   return formats;
 }
 
-std::string exportRun(Run& run, const Scene& scene, const ExportRequest& request) {
+std::string exportRun(Run& run, const RunFrame& frame, const ExportRequest& request) {
   const std::string format = lowercase(request.format);
-  const Crs crs = scene.georeference().resolveCrs(request.crs);
+  const Crs crs = frame.georeference.resolveCrs(request.crs);
   const auto points = pointWriterFormats();
   if (std::find(points.begin(), points.end(), format) != points.end())
-    return exportPointsOfRun(run, scene, format, request.out, crs);
+    return exportPointsOfRun(run, frame, format, request.out, crs);
   if (std::find(kBuildingFormats.begin(), kBuildingFormats.end(), format) != kBuildingFormats.end())
-    return exportBuildingsOfRun(run, scene, format, request, crs);
+    return exportBuildingsOfRun(run, frame, format, request, crs);
   std::string known;
   for (const std::string& f : exportFormats()) known += (known.empty() ? "" : ", ") + f;
   throw Error("unknown export format '" + request.format + "' (supported: " + known + ")");

@@ -7,7 +7,7 @@
 
 namespace aerial_lift {
 class Run;
-class Scene;
+struct RunFrame;
 }  // namespace aerial_lift
 
 namespace aerial_lift::cli {
@@ -15,7 +15,7 @@ namespace aerial_lift::cli {
 struct ExportRequest {
   std::string format;  // one of exportFormats()
   std::string out;     // file or folder (meshes); for postgis the connection string (libpq DSN)
-  std::string crs;     // "", "utm", "enu" or "EPSG:326zz/327zz" (Georeference::resolveCrs)
+  std::string crs;     // "", "utm", "enu", "EPSG:n" or "EPSG:h+v" (Georeference::resolveCrs)
   std::string table = "aerial_lift_buildings";  // postgis
 };
 
@@ -23,6 +23,6 @@ std::vector<std::string> exportFormats();
 
 // Error naming the format when it is unknown. Building formats analyse the run first when it has no
 // up-to-date inventory. Returns a one-line summary ("12 buildings to out.gpkg").
-std::string exportRun(Run& run, const Scene& scene, const ExportRequest& request);
+std::string exportRun(Run& run, const RunFrame& frame, const ExportRequest& request);
 
 }  // namespace aerial_lift::cli

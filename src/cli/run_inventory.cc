@@ -7,15 +7,34 @@
 #include "aerial_lift/core/progress.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/lift/labelled_points.h"
-#include "aerial_lift/scene/scene.h"
+#include "aerial_lift/lift/run_footprints.h"
+#include "aerial_lift/lift/run_frame.h"
 
 namespace aerial_lift::cli {
 namespace fs = std::filesystem;
 
-BuildingInventory analyseRun(Run& run, const Scene& scene, const BuildingAnalysisOptions& options) {
+BuildingInventory analyseRun(Run& run, const RunFrame& frame, const BuildingAnalysisOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const PointChunk points = readLabelledPoints(labelledPointsPath(run));
-  BuildingInventory inventory = analyseBuildings(points, scene.classes(), scene.georeference(), options);
+  PointChunk points = readLabelledPoints(labelledPointsPath(run));
+  nlohmann::json record = {{"status", "done"}, {"min_points", options.min_points},
+                           {"min_footprint_points", options.min_footprint_points}};
+  GivenFootprints given;
+  if (const auto footprints = recordedFootprints(run)) {
+    AppliedFootprints applied = applyFootprints(*footprints, runCoverage(run), frame, points);
+    writeLabelledPoints(labelledPointsPath(run), points);
+    given = std::move(applied.given);
+    record["footprints"] = {{"source", footprints->source},
+                            {"id_field", footprints->id_field},
+                            {"layer", applied.read.layer},
+                            {"crs", applied.read.crs},
+                            {"read", applied.read.footprints.size()},
+                            {"without_polygon", applied.read.without_polygon},
+                            {"invalid", applied.read.invalid},
+                            {"over_the_data", given.size()},
+                            {"cut_by_the_edge", applied.clipped},
+                            {"building_points_in_none", applied.assignment.outside}};
+  }
+  BuildingInventory inventory = analyseBuildings(points, frame.classes, frame.georeference, options, given);
   fs::create_directories(run.inventoryPath().parent_path());
   writeInventory(run.inventoryPath(), inventory);
   std::size_t with_lod22 = 0;
@@ -24,21 +43,23 @@ BuildingInventory analyseRun(Run& run, const Scene& scene, const BuildingAnalysi
   Progress::message("analyse", std::to_string(inventory.buildings.size()) + " buildings (" +
                                    std::to_string(with_lod22) + " with LoD2.2 roofs) in " +
                                    std::to_string(seconds) + " s");
-  run.stage("analyse") = {{"status", "done"},
-                          {"buildings", inventory.buildings.size()},
-                          {"lod22", with_lod22},
-                          {"min_points", options.min_points},
-                          {"seconds", seconds}};
+  for (const SkippedFootprint& skipped : inventory.skipped)
+    Progress::message("analyse", "footprint " + skipped.footprint_id + " gave no building: " + skipped.reason);
+  record["buildings"] = inventory.buildings.size();
+  record["lod22"] = with_lod22;
+  record["skipped_footprints"] = inventory.skipped.size();
+  record["seconds"] = seconds;
+  run.stage("analyse") = record;
   run.save();
   return inventory;
 }
 
-BuildingInventory runInventory(Run& run, const Scene& scene) {
+BuildingInventory runInventory(Run& run, const RunFrame& frame) {
   const fs::path inventory = run.inventoryPath();
   const fs::path points = labelledPointsPath(run);
   const bool fresh = fs::exists(inventory) && run.stageDone("analyse") &&
                      (!fs::exists(points) || fs::last_write_time(points) <= fs::last_write_time(inventory));
-  return fresh ? readInventory(inventory) : analyseRun(run, scene);
+  return fresh ? readInventory(inventory) : analyseRun(run, frame);
 }
 
 }  // namespace aerial_lift::cli

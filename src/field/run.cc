@@ -32,6 +32,25 @@ Run Run::openOrCreate(const fs::path& folder, const Scene& scene, std::uint64_t 
   return run;
 }
 
+Run Run::openOrCreateForPoints(const fs::path& folder, const nlohmann::json& source) {
+  Run run;
+  if (fs::exists(folder / "run.json")) {
+    run = open(folder);
+    if (run.hasScene())
+      throw fileError(folder / "run.json", "is a run of scene " + run.sceneFolder().string() +
+                                               ", not of point files: choose another --out");
+  } else {
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) throw fileError(folder, "cannot be created: " + ec.message());
+    run.folder_ = folder;
+    run.json_ = {{"format", "aerial_lift run 1"}, {"seed", 1}, {"stages", nlohmann::json::object()}};
+  }
+  run.json_["source"] = source;
+  run.save();
+  return run;
+}
+
 Run Run::open(const fs::path& folder) {
   const fs::path file = folder / "run.json";
   if (!fs::exists(file)) throw fileError(folder, "not a run folder (no run.json; train the fields first)");
@@ -39,8 +58,12 @@ Run Run::open(const fs::path& folder) {
   run.folder_ = folder;
   run.json_ = readJsonFile(file);
   try {
-    run.box_ = SceneBox::fromJson(run.json_.at("box"));
-    run.json_.at("scene").get<std::string>();
+    if (run.hasScene()) {
+      run.box_ = SceneBox::fromJson(run.json_.at("box"));
+      run.json_.at("scene").get<std::string>();
+    } else {
+      run.json_.at("source").at("points");
+    }
     if (!run.json_.contains("stages")) run.json_["stages"] = nlohmann::json::object();
   } catch (const nlohmann::json::exception& e) {
     throw fileError(file, std::string("malformed run record: ") + e.what());
@@ -48,7 +71,19 @@ Run Run::open(const fs::path& folder) {
   return run;
 }
 
-fs::path Run::sceneFolder() const { return json_.at("scene").get<std::string>(); }
+fs::path Run::sceneFolder() const {
+  if (!hasScene())
+    throw fileError(folder_ / "run.json", "this run was made from point files (analyse --points), not from a scene");
+  return json_.at("scene").get<std::string>();
+}
+
+const nlohmann::json& Run::record(const std::string& key) const {
+  static const nlohmann::json kNull;
+  const auto found = json_.find(key);
+  return found == json_.end() ? kNull : *found;
+}
+
+void Run::setRecord(const std::string& key, nlohmann::json value) { json_[key] = std::move(value); }
 
 nlohmann::json& Run::stage(const std::string& name) {
   auto& stages = json_["stages"];

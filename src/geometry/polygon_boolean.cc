@@ -42,7 +42,42 @@ Overlap overlap(const MultiPolygon& a, const MultiPolygon& b) {
   return {intersection, cgal::exactArea(set_a) + cgal::exactArea(set_b) - intersection};
 }
 
+Ring ringOf(const cgal::Polygon2& polygon) {
+  Ring ring;
+  ring.points.reserve(polygon.size());
+  for (auto v = polygon.vertices_begin(); v != polygon.vertices_end(); ++v)
+    ring.points.emplace_back(CGAL::to_double(v->x()), CGAL::to_double(v->y()));
+  return ring;
+}
+
+MultiPolygon partsOf(const cgal::PolygonSet2& set) {
+  std::vector<cgal::PolygonWithHoles2> parts;
+  set.polygons_with_holes(std::back_inserter(parts));
+  MultiPolygon result;
+  for (const cgal::PolygonWithHoles2& part : parts) {
+    if (part.is_unbounded()) continue;
+    Polygon polygon;
+    polygon.outer = ringOf(part.outer_boundary());
+    for (auto hole = part.holes_begin(); hole != part.holes_end(); ++hole) polygon.holes.push_back(ringOf(*hole));
+    orient(polygon);
+    result.push_back(std::move(polygon));
+  }
+  return result;
+}
+
 }  // namespace
+
+MultiPolygon intersection(const MultiPolygon& a, const MultiPolygon& b) {
+  cgal::PolygonSet2 common = polygonSet(a, "first");
+  common.intersection(polygonSet(b, "second"));
+  return partsOf(common);
+}
+
+MultiPolygon unionOf(const MultiPolygon& a, const MultiPolygon& b) {
+  cgal::PolygonSet2 all = polygonSet(a, "first");
+  all.join(polygonSet(b, "second"));
+  return partsOf(all);
+}
 
 double intersectionArea(const MultiPolygon& a, const MultiPolygon& b) {
   return CGAL::to_double(overlap(a, b).intersection);

@@ -6,6 +6,8 @@
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/field/trained_fields.h"
 #include "aerial_lift/lift/labelled_points.h"
+#include "aerial_lift/lift/run_footprints.h"
+#include "aerial_lift/lift/run_frame.h"
 #include "aerial_lift/scene/scene.h"
 
 namespace aerial_lift {
@@ -16,7 +18,12 @@ QueryStatistics queryRun(const Scene& scene, Run& run, const std::string& points
   auto source = points_file.empty() ? scene.openDensePoints() : scene.openPointFile(points_file);
   QueryStatistics statistics;
   PointChunk labelled = queryPoints(fields, scene.trainViews(), *source, statistics);
-  const BuildingCleanupStatistics cleanup = cleanBuildingIds(labelled, fields.building_class, cleanup_options);
+  BuildingCleanupStatistics cleanup = cleanBuildingIds(labelled, fields.building_class, cleanup_options);
+  if (const auto footprints = recordedFootprints(run)) {
+    const AppliedFootprints applied =
+        applyFootprints(*footprints, runCoverage(run), {scene.georeference(), scene.classes()}, labelled);
+    cleanup.buildings = static_cast<int>(applied.given.size());
+  }
   writeLabelledPoints(labelledPointsPath(run), labelled);
   Progress::message("query", std::to_string(statistics.labelled) + " of " + std::to_string(statistics.points) +
                                  " points labelled (" + std::to_string(statistics.unseen) + " unseen, " +

@@ -21,6 +21,11 @@ int GeoTiffKeys::epsg() const {
   return 0;
 }
 
+int GeoTiffKeys::verticalEpsg() const {
+  const auto code = shortValue(kVerticalCsType);
+  return code && *code != 0 && *code != 32767 ? *code : 0;
+}
+
 GeoTiffKeys parseGeoTiffKeys(const std::vector<std::uint8_t>& directory,
                              const std::vector<std::uint8_t>& doubles,
                              const std::vector<std::uint8_t>& ascii, const std::string& where) {

@@ -239,12 +239,19 @@ bool LasReader::colorsAreSixteenBit() {
   return sixteen;
 }
 
-bool LasReader::read(std::size_t max_points, PointChunk& chunk) {
+bool LasReader::read(std::size_t max_points, PointChunk& chunk) { return readPoints(max_points, chunk, nullptr); }
+
+bool LasReader::read(std::size_t max_points, PointChunk& chunk, std::vector<std::uint8_t>& classifications) {
+  return readPoints(max_points, chunk, &classifications);
+}
+
+bool LasReader::readPoints(std::size_t max_points, PointChunk& chunk, std::vector<std::uint8_t>* classifications) {
   const std::size_t total = startChunk(max_points);
   const bool colors = hasColors();
   const bool sixteen_bit = colors && colorsAreSixteenBit();
   chunk.clear();
   chunk.resize(total, false, colors, false);
+  if (classifications) classifications->resize(total);
   const std::size_t length = header_.point_record_length;
   for (std::size_t done = 0; done < total;) {
     const std::size_t n = readBlock(std::min(kBlockRecords, total - done));
@@ -257,6 +264,7 @@ bool LasReader::read(std::size_t max_points, PointChunk& chunk) {
         for (int c = 0; c < 3; ++c)
           chunk.colors[done + i][c] =
               toEightBit(loadLe<std::uint16_t>(b + layout_.rgb + 2 * c), sixteen_bit);
+      if (classifications) (*classifications)[done + i] = layout_.extended ? b[16] : (b[15] & 0x1F);
     }
     done += n;
   }

@@ -54,6 +54,7 @@ Target targetOf(const std::string& name) {
       {"blue", Target::Blue},     {"diffuse_red", Target::Red},
       {"diffuse_green", Target::Green}, {"diffuse_blue", Target::Blue},
       {"class", Target::Class},   {"building_id", Target::BuildingId},
+      {"classification", Target::Class}, {"scalar_Classification", Target::Class},
       {"confidence", Target::Confidence}};
   for (const auto& [n, t] : kTargets)
     if (name == n) return t;

@@ -109,7 +109,7 @@ TEST(InventoryIo, BadInputNamesTheProblem) {
   EXPECT_NE(errorOf(bad).find("inventory.type"), std::string::npos);
   bad = good;
   bad["version"] = 7;
-  EXPECT_NE(errorOf(bad).find("version 1"), std::string::npos);
+  EXPECT_NE(errorOf(bad).find("version 2"), std::string::npos);
   bad = good;
   bad["buildings"][1].erase("ground_z");
   EXPECT_EQ(errorOf(bad), "inventory.json: building 1: has no \"ground_z\"");

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "aerial_lift/analytics/inventory_io.h"
 #include "aerial_lift/core/json_file.h"
@@ -152,6 +153,40 @@ void expectCorruptPrototypesToBeAOneLineErrorNamingTheCheckpoint(const Demo& d) 
   EXPECT_FALSE(fs::exists(dir / "images"));
 }
 
+// The NeRF path with official footprints (here the city's true ones): one building per footprint,
+// its outline and id kept; exported in a national grid (CGCS2000 / 3-degree Gauss-Kruger CM 114E).
+void expectOfficialFootprintsAndANationalGrid(const Demo& d) {
+  const testing::TempDir dir;
+  const fs::path run = dir / "run";
+  fs::copy(d.root / "run", run, fs::copy_options::recursive);
+  const fs::path truth = d.root / "scene" / "gt" / "buildings.geojson";
+  const auto analysed = runAerialLift({"--quiet", "analyse", run.string(), "--footprints", truth.string(), "--footprint-id", "building_id"});
+  ASSERT_EQ(analysed.exit_code, 0) << analysed.err;
+  const BuildingInventory inventory = readInventory(run / "buildings" / "inventory.json");
+  ASSERT_FALSE(inventory.buildings.empty());
+  std::map<std::string, double> true_area;
+  const nlohmann::json true_buildings = readJsonFile(truth);
+  for (const auto& feature : true_buildings["features"])
+    true_area[std::to_string(feature["properties"]["building_id"].get<int>())] = feature["properties"]["footprint_area_m2"];
+  for (const Building& building : inventory.buildings) {
+    ASSERT_TRUE(true_area.count(building.footprint_id)) << building.footprint_id;
+    // Outlines inside the scene box are the true ones (those cut by the box are smaller).
+    EXPECT_LE(building.footprint_area_m2, true_area[building.footprint_id] * 1.001) << building.footprint_id;
+  }
+  const auto gpkg = runAerialLift({"--quiet", "export", run.string(), "--format", "gpkg", "--out", (dir / "b.gpkg").string(),
+                                   "--crs", "EPSG:4547"});
+  ASSERT_EQ(gpkg.exit_code, 0) << gpkg.err;
+  GDALAllRegister();
+  auto* dataset = static_cast<GDALDataset*>(GDALOpenEx((dir / "b.gpkg").c_str(), GDAL_OF_VECTOR, nullptr, nullptr, nullptr));
+  ASSERT_NE(dataset, nullptr);
+  EXPECT_STREQ(dataset->GetLayerByName("buildings")->GetSpatialRef()->GetAuthorityCode(nullptr), "4547");
+  OGREnvelope envelope;
+  dataset->GetLayerByName("buildings")->GetExtent(&envelope);
+  EXPECT_NEAR(envelope.MinX, 494000, 3000);  // easting first, whatever the CRS's own axis order
+  EXPECT_NEAR(envelope.MinY, 2494000, 3000);
+  GDALClose(dataset);
+}
+
 TEST(Demo, WholeChainOnTheTinyCity) {
   Demo d;
   d.result = runAerialLift({"demo", "--preset", "tiny", "--iters", "40", "--out", d.root.string()});
@@ -161,6 +196,7 @@ TEST(Demo, WholeChainOnTheTinyCity) {
   expectExportsInEveryCrs(d);
   expectBadExportsToBeOneLineErrorsThatWriteNothing(d);
   expectCorruptPrototypesToBeAOneLineErrorNamingTheCheckpoint(d);
+  expectOfficialFootprintsAndANationalGrid(d);
 }
 
 TEST(Analyse, RunWithoutQueryIsAClearError) {

@@ -24,7 +24,7 @@ TEST(CsvWriter, Rfc4180RowsReadByGdal) {
 
   const std::string text = testing::readFile(path);
   EXPECT_EQ(text.rfind(
-                "building_id,ground_z,roof_z_min,roof_z_50p,roof_z_70p,roof_z_max,height,height_70p,"
+                "building_id,footprint_id,ground_z,roof_z_min,roof_z_50p,roof_z_70p,roof_z_max,height,height_70p,"
                 "footprint_area_m2,roof_area_m2,volume_m3,n_points,point_density_per_m2,n_roof_planes,"
                 "centroid_lat,centroid_lon,roof_type,footprint_wkt\r\n",
                 0),

@@ -54,7 +54,8 @@ BuildingExportContext shenzhenContext(const BuildingInventory& inventory, const 
 
 TEST(ReportWriter, SelfContainedPageRenderedByChromium) {
   const Georeference georeference = testing::shenzhenGeoreference();
-  const BuildingInventory inventory = testing::testInventory(georeference);
+  BuildingInventory inventory = testing::testInventory(georeference);
+  inventory.skipped.push_back({"0503100000018600", 9, "9 building points inside, fewer than 10"});
   TempDir dir, profile;
   const auto page = dir / "report.html";
   writeReport(page, shenzhenContext(inventory, georeference));
@@ -77,7 +78,10 @@ TEST(ReportWriter, SelfContainedPageRenderedByChromium) {
   EXPECT_EQ(count(dom, "<svg id=\"footprint-map\""), 1);
   EXPECT_EQ(count(dom, "<svg id=\"height-legend\""), 1);
   EXPECT_EQ(count(dom, "class=\"histogram\""), 2);
-  EXPECT_EQ(count(dom, "<th data-column="), 17);
+  EXPECT_EQ(count(dom, "<th data-column="), 18);
+  // Official footprints that gave no building are listed with why.
+  EXPECT_EQ(count(dom, "<tr data-footprint-id=\"0503100000018600\""), 1);
+  EXPECT_NE(dom.find("9 building points inside, fewer than 10"), std::string::npos);
   EXPECT_NE(dom.find(">miou<"), std::string::npos);
   EXPECT_NE(dom.find(">0.8120<"), std::string::npos);
   EXPECT_NE(dom.find(">pq.scene<"), std::string::npos);

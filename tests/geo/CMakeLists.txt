@@ -1,4 +1,4 @@
 aerial_lift_test(geo_tests
-  SOURCES crs_test.cc crs_transform_test.cc external_tools.cc georeference_test.cc
+  SOURCES crs_test.cc crs_transform_test.cc georeference_test.cc
           similarity_test.cc
   DEPENDS aerial_lift_geo)

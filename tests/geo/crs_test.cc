@@ -81,3 +81,60 @@ TEST(Crs, StandardUtmZones) {
 
 }  // namespace
 }  // namespace aerial_lift
+
+namespace aerial_lift {
+namespace {
+
+TEST(Crs, CompoundNationalGridFromItsEpsgCode) {
+  const Crs crs = crsFromDefinition("EPSG:7415");
+  EXPECT_EQ(crs.kind, Crs::Kind::Projected);
+  EXPECT_TRUE(crs.projected());
+  EXPECT_EQ(crs.epsg, 7415);
+  EXPECT_EQ(crs.horizontal_epsg, 28992);
+  EXPECT_EQ(crs.vertical_epsg, 5709);
+  EXPECT_EQ(crs.name, "Amersfoort / RD New + NAP height");
+  EXPECT_EQ(crs.code(), "EPSG:7415");
+  EXPECT_EQ(crs.ogcUrl(), "https://www.opengis.net/def/crs/EPSG/0/7415");
+  EXPECT_EQ(crs.wkt1.rfind("COMPD_CS[\"Amersfoort / RD New + NAP height\"", 0), 0u) << crs.wkt1;
+  EXPECT_EQ(compactWkt(crs.wkt1), compactWkt(runTool("gdalsrsinfo", "gdal-bin", "-o wkt1 EPSG:7415")));
+}
+
+TEST(Crs, ProjectedPlusVerticalCodesAndIdentifiedWkt) {
+  const Crs pair = crsFromDefinition("epsg:28992+5709");
+  EXPECT_EQ(pair.horizontal_epsg, 28992);
+  EXPECT_EQ(pair.vertical_epsg, 5709);
+  EXPECT_EQ(crsFromDefinition(pair.code()).code(), pair.code());
+  // A WKT without authority codes (ESRI's dialect) is identified as the EPSG CRS it equals.
+  const std::string esri = runTool("gdalsrsinfo", "gdal-bin", "-o wkt_esri EPSG:28992");
+  ASSERT_EQ(esri.find("AUTHORITY"), std::string::npos);
+  const Crs identified = crsFromDefinition(esri);
+  EXPECT_EQ(identified.epsg, 28992);
+  EXPECT_EQ(identified.vertical_epsg, 0);
+  EXPECT_EQ(identified.code(), "EPSG:28992");
+  // A UTM code comes back as the UTM kind (GeographicLib's exact UTM).
+  const Crs utm = crsFromDefinition("EPSG:32617");
+  EXPECT_EQ(utm.kind, Crs::Kind::Utm);
+  EXPECT_EQ(utm.zone, 17);
+}
+
+TEST(Crs, RejectsWhatIsNotAMetricProjectedCrs) {
+  for (const auto& [definition, problem] : std::vector<std::pair<std::string, std::string>>{
+           {"EPSG:4326", "is not a projected CRS"},
+           {"EPSG:4978", "is not a projected CRS"},
+           {"EPSG:5709", "is not a projected CRS"},
+           {"EPSG:2225", "is not in metres"},
+           {"EPSG:424242", "unknown CRS"},
+           {"", "empty CRS definition"},
+           {"PROJCS[\"nonsense\"", "unknown CRS"}}) {
+    try {
+      crsFromDefinition(definition);
+      ADD_FAILURE() << definition << " accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(problem), std::string::npos) << definition << ": " << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace aerial_lift

@@ -237,3 +237,111 @@ TEST(CrsTransform, ConvergenceAndScaleFactorMatchProj) {
 
 }  // namespace
 }  // namespace aerial_lift
+
+namespace aerial_lift {
+namespace {
+
+// The centre of Delft (the AHN3 tile of ../shared/data/real/delft), its ENU frame at NAP 0.
+Georeference delft() { return Georeference::atOrigin(52.0115, 4.3680, 0.0); }
+
+// cs2cs from WGS 84 geodetic ("lat lon h") to `target` (an EPSG code, or "EPSG:h+v").
+std::vector<Eigen::Vector3d> cs2csFromGeodetic(const std::vector<GeodeticPoint>& points, const std::string& target) {
+  std::string input;
+  for (const auto& p : points) input += formatted(p.lat) + " " + formatted(p.lon) + " " + formatted(p.height) + "\n";
+  return firstThreeOfEachLine(runTool("cs2cs", "proj-bin", "-f %.6f EPSG:4979 " + target, input));
+}
+
+TEST(CrsTransform, NationalGridMatchesCs2cs) {
+  // RD New alone (EPSG:28992): Amersfoort datum, oblique stereographic; heights stay ellipsoidal.
+  const Georeference georeference = delft();
+  const CrsTransform transform(georeference, georeference.resolveCrs("EPSG:28992"));
+  std::vector<GeodeticPoint> geodetic;
+  for (const auto& p : kEnuPoints) geodetic.push_back(transform.enuToGeodetic(p));
+  const auto expected = cs2csFromGeodetic(geodetic, "EPSG:28992");
+  ASSERT_EQ(expected.size(), kEnuPoints.size());
+  for (size_t i = 0; i < kEnuPoints.size(); ++i) {
+    const Eigen::Vector3d ours = transform.fromEnu(kEnuPoints[i]);
+    EXPECT_LT((ours - expected[i]).head<2>().cwiseAbs().maxCoeff(), 1e-3) << "point " << i << ": " << ours.transpose();
+    EXPECT_NEAR(ours.z(), geodetic[i].height, 1e-9);
+  }
+}
+
+TEST(CrsTransform, CompoundCrsWithoutItsGeoidKeepsTheHorizontalDatumShift) {
+  // EPSG:7415 = RD New + NAP height. Without the NAP geoid grid PROJ's own best guess for the
+  // compound CRS is a "ballpark" operation that also drops the Amersfoort datum shift (about 100 m
+  // off); we convert the horizontal part as RD New (as cs2cs EPSG:4979 EPSG:28992 does) and let
+  // heights pass through.
+  const Georeference georeference = delft();
+  const CrsTransform compound(georeference, georeference.resolveCrs("EPSG:7415"));
+  const CrsTransform horizontal(georeference, georeference.resolveCrs("EPSG:28992"));
+  std::vector<GeodeticPoint> geodetic;
+  for (const auto& p : kEnuPoints) geodetic.push_back(compound.enuToGeodetic(p));
+  const auto expected = cs2csFromGeodetic(geodetic, "EPSG:28992");
+  for (size_t i = 0; i < kEnuPoints.size(); ++i) {
+    const Eigen::Vector3d ours = compound.fromEnu(kEnuPoints[i]);
+    EXPECT_LT((ours - expected[i]).head<2>().cwiseAbs().maxCoeff(), 1e-3) << "point " << i;
+    EXPECT_NEAR(ours.z(), geodetic[i].height, 1e-9) << "point " << i;
+    EXPECT_EQ(ours, horizontal.fromEnu(kEnuPoints[i]));
+    // EPSG's reverse of a Helmert transformation (its parameters negated) is exact to a millimetre.
+    EXPECT_LT((compound.toEnu(ours) - kEnuPoints[i]).norm(), 1e-3) << "point " << i;
+  }
+  const auto ballpark = cs2csFromGeodetic({geodetic.front()}, "EPSG:7415");
+  EXPECT_GT((ballpark.front() - compound.fromEnu(kEnuPoints.front())).head<2>().norm(), 50.0)
+      << "PROJ now converts EPSG:7415 properly: the pass-through of heights can go";
+}
+
+// Projected CRSs whose axes are easting, northing (cs2cs prints a CRS's own axis order; ours is
+// always x = easting).
+TEST(CrsTransform, OtherProjectionsMatchCs2csAndRoundTrip) {
+  const std::vector<std::pair<Georeference, std::string>> cases = {
+      {shenzhen(), "EPSG:3857"}, {sydney(), "EPSG:3577"}, {delft(), "EPSG:25831"}};
+  for (const auto& [georeference, request] : cases) {
+    const CrsTransform transform(georeference, georeference.resolveCrs(request));
+    ASSERT_EQ(transform.target().kind, Crs::Kind::Projected) << request;
+    std::vector<GeodeticPoint> geodetic;
+    for (const auto& p : kEnuPoints) geodetic.push_back(transform.enuToGeodetic(p));
+    const auto expected = cs2csFromGeodetic(geodetic, request);
+    ASSERT_EQ(expected.size(), kEnuPoints.size()) << request;
+    for (size_t i = 0; i < kEnuPoints.size(); ++i) {
+      const Eigen::Vector3d ours = transform.fromEnu(kEnuPoints[i]);
+      EXPECT_LT((ours - expected[i]).head<2>().cwiseAbs().maxCoeff(), 1e-3) << request << " point " << i;
+      EXPECT_LT((transform.toEnu(ours) - kEnuPoints[i]).norm(), 1e-6) << request << " point " << i;
+      EXPECT_NEAR(ours.z(), geodetic[i].height, 1e-9) << request << " point " << i;
+    }
+  }
+}
+
+TEST(CrsTransform, NationalGridConvergenceAndScaleFactorMatchProj) {
+  const Georeference georeference = delft();
+  const CrsTransform transform(georeference, georeference.resolveCrs("EPSG:28992"));
+  // PROJ's own factors of the RD New projection (on the Bessel ellipsoid, where PROJ's -V works).
+  const std::string projection = runTool("projinfo", "proj-bin", "-q -o PROJ EPSG:28992");
+  std::string input;
+  std::vector<Eigen::Vector3d> bessel;
+  for (const auto& p : kEnuPoints) {
+    const GeodeticPoint g = transform.enuToGeodetic(p);
+    bessel.push_back(firstThreeOfEachLine(runTool("cs2cs", "proj-bin", "-f %.12f EPSG:4979 EPSG:4289",
+                                                  formatted(g.lat) + " " + formatted(g.lon) + " 0\n"))
+                         .front());
+    input += formatted(bessel.back().y()) + " " + formatted(bessel.back().x()) + "\n";
+  }
+  std::istringstream lines(runTool("proj", "proj-bin", "-V " + projection.substr(0, projection.find(" +type=crs")), input));
+  std::vector<double> scales, convergences;
+  for (std::string line; std::getline(lines, line);) {
+    const std::vector<double> numbers = numbersIn(line.substr(line.find(':') + 1));
+    if (line.rfind("Parallel scale (k)", 0) == 0 && !numbers.empty()) scales.push_back(numbers.front());
+    if (line.rfind("Convergence", 0) == 0 && !numbers.empty()) convergences.push_back(numbers.back());
+  }
+  ASSERT_EQ(scales.size(), kEnuPoints.size());
+  ASSERT_EQ(convergences.size(), kEnuPoints.size());
+  // Ours are against WGS 84 (true north, geodesic lengths on its ellipsoid); PROJ's -V against
+  // Bessel's. The datum shift between the two (Amersfoort to WGS 84: a scale of about 4 ppm and
+  // rotations of about 1") separates them by that much.
+  for (size_t i = 0; i < kEnuPoints.size(); ++i) {
+    EXPECT_NEAR(transform.scaleFactor(kEnuPoints[i]), scales[i], 5e-6) << "point " << i;
+    EXPECT_NEAR(transform.gridConvergenceDeg(kEnuPoints[i]), convergences[i], 5e-4) << "point " << i;
+  }
+}
+
+}  // namespace
+}  // namespace aerial_lift

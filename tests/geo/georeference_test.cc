@@ -166,7 +166,7 @@ TEST(Georeference, RejectsUnknownCrs) {
   const std::string message = loadErrorOfText(geo.dump(), &path);
   EXPECT_EQ(message.rfind(path.string() + ": \"crs\": unsupported CRS \"EPSG:4326\"", 0), 0u)
       << message;
-  EXPECT_NE(message.find("EPSG:32601 to EPSG:32660"), std::string::npos);
+  EXPECT_NE(message.find("is not a projected CRS"), std::string::npos) << message;
   geo["crs"] = 32650;
   EXPECT_NE(loadError(geo).find("\"crs\" must be a non-empty string"), std::string::npos);
 }
@@ -191,15 +191,22 @@ TEST(Georeference, ResolvesCrsRequests) {
   EXPECT_FALSE(south.north);
   EXPECT_EQ(georeference.resolveCrs("EPSG:32601").zone, 1);
   EXPECT_EQ(georeference.resolveCrs("EPSG:32760").zone, 60);
-  for (const std::string bad : {"EPSG:4326", "EPSG:3857", "EPSG:99999", "EPSG:32600", "EPSG:32661",
+  // Any projected CRS in metres, national grids and compound CRSs with a vertical datum included.
+  EXPECT_EQ(georeference.resolveCrs("EPSG:3857").kind, Crs::Kind::Projected);
+  const Crs rd_nap = georeference.resolveCrs("EPSG:7415");
+  EXPECT_EQ(rd_nap.kind, Crs::Kind::Projected);
+  EXPECT_EQ(rd_nap.horizontal_epsg, 28992);
+  EXPECT_EQ(rd_nap.vertical_epsg, 5709);
+  EXPECT_EQ(georeference.resolveCrs("EPSG:28992+5709").horizontal_epsg, 28992);
+  for (const std::string bad : {"EPSG:4326", "EPSG:4979", "EPSG:5709", "EPSG:2225", "EPSG:99999",
                                 "EPSG:", "EPSG:326501", "EPSG:-32650", "garbage"}) {
     try {
       georeference.resolveCrs(bad);
       ADD_FAILURE() << bad << " accepted";
     } catch (const Error& e) {
       const std::string message = e.what();
-      EXPECT_EQ(message.rfind("unsupported CRS \"" + bad + "\": supported are EPSG:32601", 0), 0u)
-          << message;
+      EXPECT_EQ(message.rfind("unsupported CRS \"" + bad + "\" (", 0), 0u) << message;
+      EXPECT_NE(message.find("supported are EPSG:n"), std::string::npos) << message;
       EXPECT_NE(message.find("\"enu\""), std::string::npos);
     }
   }

@@ -1,4 +1,4 @@
-add_library(aerial_lift_testing STATIC las_js_check.cc scene_builder.cc test_support.cc)
+add_library(aerial_lift_testing STATIC external_tools.cc las_js_check.cc las_tiles.cc scene_builder.cc test_support.cc validator_tools.cc)
 target_include_directories(aerial_lift_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aerial_lift_testing PUBLIC aerial_lift_core aerial_lift_scene aerial_lift_pointcloud GTest::gtest)
 aerial_lift_target_defaults(aerial_lift_testing)

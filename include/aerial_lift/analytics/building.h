@@ -35,6 +35,7 @@ struct RoofPlane {
 
 struct Building {
   std::uint32_t id = 0;
+  std::string footprint_id;  // the official footprint's id (e.g. BAG identificatie) where one gave the outline
   MultiPolygon footprint;  // ENU metres, valid, outer rings CCW, holes CW (courtyards)
   double ground_z = 0.0;   // 5th percentile of ground points within 4 m of the footprint (3DBAG b3_h_maaiveld)
   double roof_z_min = 0.0, roof_z_50p = 0.0, roof_z_70p = 0.0, roof_z_max = 0.0;
@@ -52,8 +53,16 @@ struct Building {
   std::optional<BuildingMesh> lod22;   // roof planes where they were found
 };
 
+// An official footprint that gave no building, and why (too few points, no usable outline).
+struct SkippedFootprint {
+  std::string footprint_id;
+  std::size_t points = 0;  // building points inside it
+  std::string reason;
+};
+
 struct BuildingInventory {
   std::vector<Building> buildings;
+  std::vector<SkippedFootprint> skipped;
 };
 
 }  // namespace aerial_lift

@@ -4,6 +4,8 @@
 // LoD1.2 and LoD2.2 meshes. Buildings are analysed in parallel (TBB), with progress per building.
 
 #include <cstddef>
+#include <map>
+#include <string>
 
 #include "aerial_lift/analytics/building.h"
 #include "aerial_lift/analytics/building_heights.h"
@@ -20,8 +22,10 @@
 namespace aerial_lift {
 
 struct BuildingAnalysisOptions {
-  // Building ids with fewer points (of the building class) are not analysed.
+  // Building ids with fewer points (of the building class) are not analysed; a building with an
+  // official footprint needs only min_footprint_points (it is known to stand there).
   std::size_t min_points = 30;
+  std::size_t min_footprint_points = 10;
   // Points whose normal has |n_z| above this are roof points, the others facade points (both
   // shape the footprint; only roof points give heights and planes).
   double roof_normal_z = 0.5;
@@ -41,11 +45,24 @@ struct BuildingAnalysisOptions {
   double max_ground_buffer_m = 32.0;
 };
 
+// An official outline (cadastre, BAG/BGT, OSM) that a building keeps instead of one traced from
+// its points (3DBAG's way): in ENU metres, valid, and the id it carries into every export.
+struct GivenFootprint {
+  MultiPolygon outline;
+  std::string id;
+};
+// By building id.
+using GivenFootprints = std::map<std::uint32_t, GivenFootprint>;
+
 // `points` in the scene's ENU metres with classes and building ids (normals are estimated by PCA
 // when absent). Buildings come out by increasing id; ids whose points do not make a footprint are
-// left out. Throws Error when the chunk has no classes or no building ids.
+// left out. With `given`, every id in it keeps its outline and footprint id, and a given footprint
+// that yields no building (too few points, no usable roof) is listed in the inventory's `skipped`
+// with the reason; ids not in it are traced from their points as without. Throws Error when the
+// chunk has no classes or no building ids.
 BuildingInventory analyseBuildings(const PointChunk& points, const ClassTable& classes,
                                    const Georeference& georeference,
-                                   const BuildingAnalysisOptions& options = {});
+                                   const BuildingAnalysisOptions& options = {},
+                                   const GivenFootprints& given = {});
 
 }  // namespace aerial_lift

@@ -13,7 +13,8 @@
 
 namespace aerial_lift {
 
-// {"type": "aerial_lift building inventory", "version": 1, "frame": "ENU metres", "buildings": [...]}
+// {"type": "aerial_lift building inventory", "version": 2, "frame": "ENU metres", "buildings": [...],
+//  "skipped_footprints": [{"footprint_id", "points", "reason"}, ...]}
 nlohmann::json inventoryToJson(const BuildingInventory& inventory);
 BuildingInventory inventoryFromJson(const nlohmann::json& json, const std::string& source_for_errors);
 

@@ -4,6 +4,10 @@
 // its status and figures; checkpoints/<stage>.ckpt hold the trained state. run.json is rewritten
 // atomically after every change, so a killed process leaves a consistent run to resume.
 //
+// A run made from outside point files (analyse --points) has no scene and no box: run.json records
+// its source files instead, and the run keeps its own georeference and class table (geo.json,
+// classes.json) where a scene run takes the scene's.
+//
 //   RUN/run.json
 //   RUN/checkpoints/{geometry,semantic,instance}.ckpt
 //   RUN/labels/fused/<stem>.png, RUN/labels/groups/<stem>.png   (label fusion and grouping)
@@ -11,6 +15,7 @@
 //   RUN/points/labelled.ply                                        (query)
 //   RUN/buildings/inventory.json                                   (analyse)
 //   RUN/eval.json                                                  (eval, for the report)
+//   RUN/geo.json, RUN/classes.json                                 (runs from point files)
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -26,12 +31,21 @@ class Run {
  public:
   // Opens RUN, or creates it for `scene` (computing the field box) when it does not exist yet.
   static Run openOrCreate(const std::filesystem::path& folder, const Scene& scene, std::uint64_t seed);
+  // Opens RUN as a run from point files, or creates it; records `source` (the files, CRS, ...).
+  // Error when RUN is a run of a scene.
+  static Run openOrCreateForPoints(const std::filesystem::path& folder, const nlohmann::json& source);
   // Opens an existing run; Error when RUN/run.json is missing or malformed.
   static Run open(const std::filesystem::path& folder);
 
   const std::filesystem::path& folder() const { return folder_; }
+  bool hasScene() const { return json_.contains("scene"); }
+  // Error naming run.json for a run from point files.
   std::filesystem::path sceneFolder() const;
+  // The field box (a scene run's; empty for a run from point files).
   const SceneBox& box() const { return box_; }
+  // Arbitrary run-level records other than stages ("source", "footprints", "coverage"); null when absent.
+  const nlohmann::json& record(const std::string& key) const;
+  void setRecord(const std::string& key, nlohmann::json value);
   std::uint64_t seed() const { return json_.value("seed", std::uint64_t{1}); }
 
   // The record of a stage ("geometry", "semantic", "instance"); created empty on first use.
@@ -45,6 +59,8 @@ class Run {
   std::filesystem::path labelsFolder(const std::string& kind) const { return folder_ / "labels" / kind; }
   std::filesystem::path inventoryPath() const { return folder_ / "buildings" / "inventory.json"; }
   std::filesystem::path evalPath() const { return folder_ / "eval.json"; }
+  std::filesystem::path georeferencePath() const { return folder_ / "geo.json"; }
+  std::filesystem::path classesPath() const { return folder_ / "classes.json"; }
 
   void save() const;
 

@@ -1,10 +1,11 @@
 #pragma once
 // The query stage of a run: the scene's dense points (or another cloud) labelled from the trained
-// fields, building ids cleaned, written to RUN/points/labelled.ply and recorded in run.json.
+// fields, building ids cleaned — or taken from the official footprints recorded with the run
+// (run_footprints.h) — written to RUN/points/labelled.ply and recorded in run.json.
 
 #include <string>
 
-#include "aerial_lift/lift/building_id_cleanup.h"
+#include "aerial_lift/analytics/building_id_cleanup.h"
 #include "aerial_lift/lift/point_query.h"
 
 namespace aerial_lift {

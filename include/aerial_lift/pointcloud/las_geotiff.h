@@ -19,6 +19,7 @@ struct GeoTiffKey {
 struct GeoTiffKeys {
   static constexpr std::uint16_t kGeographicType = 2048;
   static constexpr std::uint16_t kProjectedCsType = 3072;
+  static constexpr std::uint16_t kVerticalCsType = 4096;
 
   std::vector<GeoTiffKey> keys;
   std::vector<double> doubles;  // GeoDoubleParamsTag
@@ -29,6 +30,8 @@ struct GeoTiffKeys {
   // ProjectedCSTypeGeoKey, else GeographicTypeGeoKey, where it is an EPSG code (not 0 "unknown" nor
   // 32767 "user-defined"); 0 otherwise.
   int epsg() const;
+  // VerticalCSTypeGeoKey where it is an EPSG code; 0 otherwise (ellipsoidal or unknown heights).
+  int verticalEpsg() const;
 };
 
 // Decodes the three VLR payloads (`doubles` and `ascii` may be empty); errors "<where>: problem".

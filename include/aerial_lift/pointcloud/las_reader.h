@@ -85,6 +85,8 @@ class LasReader : public PointSource {
   bool hasNormals() const override { return false; }
   bool hasColors() const override { return layout_.rgb >= 0; }
   bool read(std::size_t max_points, PointChunk& chunk) override;
+  // read(), and the LAS classification code of each point (formats 0-5: the 5-bit class).
+  bool read(std::size_t max_points, PointChunk& chunk, std::vector<std::uint8_t>& classifications);
 
  private:
   void readVlrs();
@@ -96,6 +98,7 @@ class LasReader : public PointSource {
   std::size_t readBlock(std::size_t max);
   void decodeRecord(const std::uint8_t* bytes, LasPointRecord& record) const;
   bool colorsAreSixteenBit();
+  bool readPoints(std::size_t max_points, PointChunk& chunk, std::vector<std::uint8_t>* classifications);
 
   BinaryReader reader_;
   LasHeader header_;

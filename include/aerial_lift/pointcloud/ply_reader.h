@@ -1,7 +1,8 @@
 #pragma once
 // A streaming reader for the vertices of a PLY file (ascii, binary little- and big-endian), such as
 // COLMAP's fused.ply (x y z nx ny nz red green blue) and the labelled clouds we write (class,
-// building_id, confidence). Written by hand because PCL's reader loads the whole cloud into memory
+// building_id, confidence); a `classification` (PDAL) or `scalar_Classification` (CloudCompare)
+// property is read into the classes as it is (LAS codes: see ingest/). Written by hand because PCL's reader loads the whole cloud into memory
 // at once; this one yields chunks, so memory does not grow with the file.
 
 #include <cstdint>

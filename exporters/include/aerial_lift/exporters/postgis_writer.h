@@ -15,7 +15,8 @@ namespace aerial_lift {
 //   footprint geometry(MultiPolygonZ, srid) NOT NULL, lod12 geometry(PolyhedralSurfaceZ, srid)
 //   NOT NULL, lod22 geometry(PolyhedralSurfaceZ, srid), software text, exported_at timestamptz,
 //   PRIMARY KEY (run_id, building_id), GiST index on footprint,
-// with srid = context.crs.epsg (0 for local ENU). In one transaction: the run's rows are deleted
+// with srid = the horizontal EPSG code of context.crs (PostGIS SRIDs are horizontal; heights stay in
+// the CRS's vertical datum), 0 for local ENU. In one transaction: the run's rows are deleted
 // and every building inserted. Errors are one line naming the server (never the password): no
 // connection, PostGIS not installed, a table of another SRID, an empty run id, a failed statement;
 // nothing is changed then.

@@ -21,8 +21,9 @@ class Georeference {
   //  "crs": optional, as resolveCrs() accepts}. Errors name the file and the problem in one line.
   static Georeference fromJsonFile(const std::filesystem::path& path);
   static Georeference fromJson(const nlohmann::json& json, const std::string& source_for_errors);
-  // The ENU frame at this origin is the model frame (identity similarity), no forced CRS.
-  static Georeference atOrigin(double lat, double lon, double height);
+  // The ENU frame at this origin is the model frame (identity similarity); `crs`, when given, is the
+  // default CRS instead of the origin's UTM zone.
+  static Georeference atOrigin(double lat, double lon, double height, std::optional<Crs> crs = std::nullopt);
   nlohmann::json toJson() const;
 
   const GeodeticPoint& origin() const { return origin_; }
@@ -35,9 +36,9 @@ class Georeference {
 
   // The forced CRS of geo.json, else the UTM zone of the origin.
   const Crs& defaultCrs() const { return default_crs_; }
-  // request: "" (defaultCrs), "utm" (UTM zone of the origin), "enu" (local ENU), or
-  // "EPSG:326zz" / "EPSG:327zz" (any UTM zone); case-insensitive. Anything else throws an Error
-  // naming the request and what is supported.
+  // request: "" (defaultCrs), "utm" (UTM zone of the origin), "enu" (local ENU), or "EPSG:n" /
+  // "EPSG:h+v" (any projected CRS in metres, crsFromDefinition); case-insensitive. Anything else
+  // throws an Error naming the request and what is supported.
   Crs resolveCrs(const std::string& request) const;
 
  private:

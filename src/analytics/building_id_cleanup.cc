@@ -1,4 +1,4 @@
-#include "aerial_lift/lift/building_id_cleanup.h"
+#include "aerial_lift/analytics/building_id_cleanup.h"
 
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
@@ -105,6 +105,14 @@ BuildingCleanupStatistics cleanBuildingIds(PointChunk& points, int building_clas
     if (id != 0) id = renumber.try_emplace(id, static_cast<std::uint32_t>(renumber.size() + 1)).first->second;
   stats.buildings = static_cast<int>(renumber.size());
   return stats;
+}
+
+BuildingCleanupStatistics buildingIdsFromClass(PointChunk& points, int building_class,
+                                               const BuildingCleanupOptions& options) {
+  points.building_ids.assign(points.size(), 0);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (points.classes[i] == building_class) points.building_ids[i] = 1;
+  return cleanBuildingIds(points, building_class, options);
 }
 
 }  // namespace aerial_lift

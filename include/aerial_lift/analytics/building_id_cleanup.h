@@ -28,4 +28,12 @@ struct BuildingCleanupStatistics {
 // `points` must carry classes and building_ids; ids are renumbered 1..n at the end.
 BuildingCleanupStatistics cleanBuildingIds(PointChunk& points, int building_class, const BuildingCleanupOptions& options);
 
+// Building ids from the building class alone, for a classified cloud that comes without them
+// (airborne LiDAR, a contractor's cloud): all building points start as one building, which
+// cleanBuildingIds() splits into its connected pieces. The pieces are connected in 3-D, so roofs
+// that step in height by more than the cluster tolerance, or stand apart by more than it, become
+// buildings of their own; roofs that join at one height stay one building.
+BuildingCleanupStatistics buildingIdsFromClass(PointChunk& points, int building_class,
+                                               const BuildingCleanupOptions& options);
+
 }  // namespace aerial_lift

@@ -1,4 +1,4 @@
-#include "aerial_lift/lift/building_id_cleanup.h"
+#include "aerial_lift/analytics/building_id_cleanup.h"
 
 #include <gtest/gtest.h>
 
