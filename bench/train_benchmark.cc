@@ -50,7 +50,8 @@ double testPsnr(const TrainedFields& fields, const TestPixels& pixels) {
 nlohmann::json runTrainBenchmark(const TrainBenchmarkOptions& options) {
   const Scene scene = Scene::open(options.scene);
   const SceneBox box = SceneBox::fromScene(scene);
-  RadianceFieldConfig field_config;  // the reference configuration of DESIGN.md §7
+  RadianceFieldConfig field_config;  // the reference configuration of DESIGN.md §7 (no appearance codes)
+  field_config.appearance_dims = 0;
   GeometryTrainingConfig config;
   config.iterations = options.iterations;
   config.depth_prior = options.depth_prior;

@@ -12,6 +12,7 @@ find_package(GDAL REQUIRED)
 find_package(PostgreSQL REQUIRED)
 find_package(draco REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
+find_package(exiv2 REQUIRED CONFIG)
 # OpenMesh's own config: CGAL ships a FindOpenMesh module that would shadow it.
 find_package(OpenMesh CONFIG REQUIRED)
 # PCL's config pulls VTK, which needs MPI's C bindings to be found first.

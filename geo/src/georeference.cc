@@ -157,7 +157,14 @@ Georeference Georeference::fromJson(const json& geo, const std::string& source) 
       throw fileError(source, std::string("\"crs\": ") + e.what());
     }
   }
-  return Georeference(origin, model_to_enu, std::move(forced_crs), source);
+  Georeference georeference(origin, model_to_enu, std::move(forced_crs), source);
+  if (const auto provenance = geo.find("provenance"); provenance != geo.end()) {
+    if (!provenance->is_object()) throw fileError(source, "\"provenance\" must be a JSON object");
+    if (provenance->contains("scale_known") && !provenance->at("scale_known").is_boolean())
+      throw fileError(source, "\"provenance.scale_known\" must be true or false");
+    georeference.provenance_ = *provenance;
+  }
+  return georeference;
 }
 
 Georeference Georeference::atOrigin(double lat, double lon, double height, std::optional<Crs> crs) {
@@ -178,6 +185,7 @@ json Georeference::toJson() const {
                 {"rotation", rotation},
                 {"translation", {t.x(), t.y(), t.z()}}}}};
   if (forced_crs_) geo["crs"] = forced_crs_->code();
+  if (!provenance_.empty()) geo["provenance"] = provenance_;
   return geo;
 }
 

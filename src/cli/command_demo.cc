@@ -25,6 +25,7 @@
 #include "run_export.h"
 #include "run_inventory.h"
 #include "self_path.h"
+#include "stage_clock.h"
 
 namespace aerial_lift::cli {
 namespace {
@@ -37,33 +38,6 @@ struct DemoOptions {
   std::string dsn;  // optional PostGIS export
   int iterations = 0;  // 0: each training stage's default
   double time_budget = 900;  // seconds per training stage: the radiance field stops there
-};
-
-// Runs each stage once, timing it; a stage whose work is already in DIR is skipped.
-class StageClock {
- public:
-  void run(const std::string& name, bool done, const std::function<void()>& work) {
-    if (done) {
-      rows_.push_back({name, std::nan("")});
-      Progress::message("demo", name + ": already done in this folder");
-      return;
-    }
-    const auto start = std::chrono::steady_clock::now();
-    work();
-    rows_.push_back({name, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
-  }
-  void print() const {
-    double total = 0;
-    std::printf("\nstage times\n");
-    for (const auto& [name, seconds] : rows_) {
-      if (std::isfinite(seconds)) total += seconds;
-      std::printf("  %-28s %s\n", name.c_str(), std::isfinite(seconds) ? formatDuration(seconds).c_str() : "(earlier run)");
-    }
-    std::printf("  %-28s %s\n", "total", formatDuration(total).c_str());
-  }
-
- private:
-  std::vector<std::pair<std::string, double>> rows_;
 };
 
 std::string cell(const nlohmann::json& root, const std::vector<std::string>& path, const char* unit = "") {
@@ -105,7 +79,7 @@ void printSummary(const nlohmann::json& e) {
 
 void runDemo(const DemoOptions& o) {
   const fs::path root = o.out, scene_path = root / "scene", run_path = root / "run", exports = root / "export";
-  StageClock clock;
+  StageClock clock("demo");
   clock.run("synth " + o.preset, fs::exists(scene_path / "geo.json"), [&] {
     SynthOptions synth;
     synth.preset = o.preset;

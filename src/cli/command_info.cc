@@ -28,6 +28,9 @@ nlohmann::json describe(const Scene& scene) {
   for (const auto& c : scene.classes().classes()) classes.push_back(c.name);
   const auto& origin = scene.georeference().origin();
   const Crs& crs = scene.georeference().defaultCrs();
+  double error_sum = 0;
+  std::size_t observations = 0;
+  for (const auto& [id, point] : model.points) error_sum += point.error * point.track.size(), observations += point.track.size();
   return {{"scene", scene.root().string()},
           {"cameras", model.cameras.size()},
           {"camera_models", models},
@@ -37,6 +40,7 @@ nlohmann::json describe(const Scene& scene) {
           {"test_images", scene.testViews().size()},
           {"image_sizes", sizes},
           {"sparse_points", model.points.size()},
+          {"sparse_reprojection_error_px", observations ? error_sum / observations : 0.0},
           {"depth_maps", inventory.depth_maps},
           {"semantic_labels", inventory.semantic_labels},
           {"sam_masks", {{"png", inventory.sam_png}, {"json", inventory.sam_json}}},
@@ -45,6 +49,8 @@ nlohmann::json describe(const Scene& scene) {
           {"classes", classes},
           {"origin", {{"lat", origin.lat}, {"lon", origin.lon}, {"height", origin.height}}},
           {"crs", {{"code", crs.code()}, {"name", crs.name}, {"epsg", crs.epsg}}},
+          {"georeference", scene.georeference().provenance()},
+          {"scale_known", scene.georeference().scaleKnown()},
           {"validation", {{"status", "ok"}, {"notes", inventory.notes}}}};
 }
 
@@ -68,7 +74,9 @@ void printText(const nlohmann::json& d) {
   row("images", d["image_files"].dump() + " files, " + d["registered_images"].dump() + " registered (" +
                     d["train_images"].dump() + " train, " + d["test_images"].dump() + " test)");
   row("image sizes", joinCounts(d["image_sizes"], "of "));
-  row("sparse points", d["sparse_points"].dump());
+  char error[64];
+  std::snprintf(error, sizeof error, " (mean reprojection error %.3f px)", d["sparse_reprojection_error_px"].get<double>());
+  row("sparse points", d["sparse_points"].dump() + error);
   row("depth maps", d["depth_maps"].dump());
   row("semantic labels", d["semantic_labels"].dump());
   row("SAM masks", std::to_string(d["sam_masks"]["png"].get<int>() + d["sam_masks"]["json"].get<int>()) +
@@ -81,6 +89,16 @@ void printText(const nlohmann::json& d) {
   row("classes", classes);
   row("origin", origin);
   row("CRS", d["crs"]["code"].get<std::string>() + " (" + d["crs"]["name"].get<std::string>() + ")");
+  const nlohmann::json& provenance = d["georeference"];
+  if (provenance.value("method", "") == "gps") {
+    char text[160];
+    std::snprintf(text, sizeof text, "from the GPS of %d photos: camera centre vs GPS median %.2f m (RMS %.2f m horizontal, %.2f m vertical)",
+                  provenance.value("photos_with_gps", 0), provenance.value("median_residual_m", 0.0),
+                  provenance.value("rms_horizontal_m", 0.0), provenance.value("rms_vertical_m", 0.0));
+    row("georeference", text);
+  }
+  if (!d["scale_known"].get<bool>())
+    row("scale", "unknown: placed without GPS, distances are in model units, not metres");
   row("validation", "ok");
   for (const auto& note : d["validation"]["notes"]) row("  note", note.get<std::string>());
   std::cout << out.str();

@@ -157,7 +157,7 @@ cv::Mat1b insideFieldBox(const View& view, const CameraRays& rays, const cv::Mat
     const float depth = true_depth(p / true_depth.cols, p % true_depth.cols);
     if (depth <= 0) continue;
     const Ray ray = pixelRay(view, rays, p, box, depth);
-    if (ray.t_far > ray.t_near && ray.mvs_t >= ray.t_near - kTolerance && ray.mvs_t <= ray.t_far + kTolerance)
+    if (ray.t_far > ray.t_near && ray.guide_t >= ray.t_near - kTolerance && ray.guide_t <= ray.t_far + kTolerance)
       inside(p / inside.cols, p % inside.cols) = 255;
   }
   return inside;

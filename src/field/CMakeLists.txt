@@ -1,5 +1,6 @@
 aerial_lift_library(aerial_lift_field
-  SOURCES adam.cc assignment_loss.cc checkpoint.cc contrastive_loss.cc field_renderer.cc field_training.cc
+  SOURCES adam.cc appearance_fitting.cc assignment_loss.cc checkpoint.cc contrastive_loss.cc field_renderer.cc
+          field_training.cc held_out_evaluation.cc
           geometry_trainer.cc hash_grid.cc instance_prototypes.cc instance_trainer.cc label_field.cc
           label_field_optimizer.cc label_sources.cc mlp.cc occupancy_grid.cc radiance_field.cc ray_marcher.cc
           render_output.cc run.cc scene_box.cc segment_sampling.cc semantic_trainer.cc spatial_split.cc

@@ -13,8 +13,9 @@ constexpr std::size_t kRaysPerChunk = 1 << 14;
 
 FieldRenderer::FieldRenderer(const TrainedFields& fields) : fields_(fields) {}
 
-void FieldRenderer::renderRays(const std::vector<Ray>& rays, RayOutputs& out) const {
+void FieldRenderer::renderRays(const std::vector<Ray>& rays, RayOutputs& out, const Eigen::VectorXf& appearance) const {
   const std::size_t n = rays.size();
+  const Eigen::MatrixXf code = appearance.size() > 0 ? Eigen::MatrixXf(appearance) : Eigen::MatrixXf(fields_.radiance->appearanceCode(-1));
   out.rgb.assign(n, Eigen::Vector3f::Zero());
   out.t.assign(n, 0.0f);
   out.opacity.assign(n, 0.0f);
@@ -28,7 +29,7 @@ void FieldRenderer::renderRays(const std::vector<Ray>& rays, RayOutputs& out) co
     weightedSamples(*fields_.radiance, *fields_.occupancy, fields_.box, fields_.marching, batch,
                     kColourWeightFloor, samples);
     Eigen::MatrixXf input, rgb, semantic_input, logits, instance_input, instance_outputs;
-    fields_.radiance->evaluateColour(samples.geometry, samples.directions.data(), input, rgb, nullptr);
+    fields_.radiance->evaluateColour(samples.geometry, samples.directions.data(), code, input, rgb, nullptr);
     if (fields_.semantic)
       fields_.semantic->forward(samples.positions.data(), samples.geometry, semantic_input, logits, nullptr);
     if (fields_.instance)
@@ -73,7 +74,7 @@ RenderedView FieldRenderer::render(const View& view) const {
   std::vector<Ray> rays(std::size_t(width) * height);
   for (int p = 0; p < width * height; ++p) rays[p] = pixelRay(view, *camera_rays, p, fields_.box);
   RayOutputs out;
-  renderRays(rays, out);
+  renderRays(rays, out, fields_.radiance->appearanceCode(fields_.appearanceIndex(view.name)));
   RenderedView image;
   image.rgb.create(height, width);
   image.depth.create(height, width);

@@ -13,6 +13,7 @@
 #include "aerial_lift/field/checkpoint.h"
 #include "aerial_lift/field/weighted_samples.h"
 #include "aerial_lift/field/geometry_trainer.h"
+#include "aerial_lift/field/held_out_evaluation.h"
 #include "aerial_lift/field/instance_prototypes.h"
 #include "aerial_lift/field/label_sources.h"
 #include "aerial_lift/field/run.h"
@@ -114,7 +115,12 @@ void trainGeometry(const Scene& scene, Run& run, const TrainOptions& options) {
     defaults.depth_prior = options.depth_prior;
     if (options.iterations > 0) defaults.iterations = options.iterations;
     const nlohmann::json overrides = stageOverrides(options, "geometry");
-    record["field"] = merged(RadianceFieldConfig().toJson(), overrides.value("field", nlohmann::json::object()));
+    RadianceFieldConfig field;
+    field.appearance_images = static_cast<int>(scene.trainViews().size());
+    record["field"] = merged(field.toJson(), overrides.value("field", nlohmann::json::object()));
+    nlohmann::json names = nlohmann::json::array();
+    for (const View* view : scene.trainViews()) names.push_back(view->name);
+    record["appearance_images"] = names;
     record["training"] = merged(defaults.toJson(), overrides.value("training", nlohmann::json::object()));
     record["status"] = "running";
     run.save();
@@ -134,6 +140,24 @@ void trainGeometry(const Scene& scene, Run& run, const TrainOptions& options) {
                   double(s.samples) / std::max<std::size_t>(1, s.rays));
     return std::string(note);
   });
+  // Quality where there is no ground truth: the held-out photos.
+  const nlohmann::json held_out = evaluateHeldOutViews(scene, TrainedFields::load(run));
+  if (!held_out.empty()) {
+    run.stage("geometry")["held_out"] = held_out;
+    run.save();
+    char summary[256];
+    std::snprintf(summary, sizeof summary,
+                  "%d held-out photos: PSNR %.2f dB (mean appearance code); right halves %.2f dB (mean code), %s; "
+                  "rendered depth vs %d SfM points: median %.3f m",
+                  held_out["views"].get<int>(), held_out["psnr_mean_code"].get<double>(),
+                  held_out["psnr_right_half_mean_code"].get<double>(),
+                  held_out["psnr_right_half_fitted_code"].is_null()
+                      ? "no appearance codes"
+                      : (std::to_string(held_out["psnr_right_half_fitted_code"].get<double>()).substr(0, 5) +
+                         " dB (code fitted on the left half)").c_str(),
+                  held_out["sfm_depth_points"].get<int>(), held_out["sfm_depth_error_median_m"].get<double>());
+    Progress::message("train geometry", summary);
+  }
 }
 
 void trainSemantic(const Scene& scene, Run& run, const TrainOptions& options) {

@@ -90,27 +90,30 @@ GeometryTrainer::GeometryTrainer(const TrainingPixels& pixels, const SceneBox& b
       density_adam_({}, field.densityNetwork().parameterCount()),
       colour_adam_({}, field.colourNetwork().parameterCount()),
       background_adam_({}, 3),
+      appearance_adam_({}, field.appearanceCodes().size()),
       grid_gradient_(field.grid().makeGradient()),
       density_gradient_(field.densityNetwork().parameterCount(), 0.0f),
       colour_gradient_(field.colourNetwork().parameterCount(), 0.0f),
       background_gradient_(3, 0.0f),
+      appearance_gradient_(field.appearanceCodes().size(), 0.0f),
       random_(seed) {
   seedOccupancy();
 }
 
 void GeometryTrainer::seedOccupancy() {
-  if (!config_.depth_prior || !pixels_.hasDepth()) {
+  if (!config_.depth_prior || !pixels_.hasDenseDepth()) {
     occupancy_.markAllOccupied();
     return;
   }
-  // Cells around the MVS surface start occupied; the rest must be found by the field itself.
+  // Cells around the MVS surface start occupied; the rest must be found by the field itself (the few
+  // points of sparse depth would leave most of the surface out: then every cell starts occupied).
   std::vector<Eigen::Vector3f> points;
   const std::size_t stride = std::max<std::size_t>(1, pixels_.size() / kSeedPoints);
   for (std::size_t k = 0; k < pixels_.size(); k += stride) {
     const auto& pixel = pixels_[k];
     if (pixel.depth_z <= 0) continue;
     const Ray ray = pixels_.ray(pixel, box_);
-    points.push_back(box_.normalize(ray.origin + ray.direction * ray.mvs_t));
+    points.push_back(box_.normalize(ray.origin + ray.direction * ray.guide_t));
   }
   occupancy_.seed(points, box_.extent(), 0.5 * config_.marching.depth_band);
 }
@@ -134,7 +137,7 @@ StepStatistics GeometryTrainer::step() {
   std::vector<Ray> rays(ray_count);
   for (std::size_t r = 0; r < ray_count; ++r) {
     rays[r] = pixels_.ray(pixels_[chosen[r]], box_);
-    if (!config_.depth_prior) rays[r].mvs_t = 0.0f;
+    if (!config_.depth_prior) rays[r].guide_t = 0.0f;
   }
   RaySamples samples;
   marchRays(rays, box_, occupancy_, config_.marching, true, random_(), samples);
@@ -183,9 +186,17 @@ StepStatistics GeometryTrainer::step() {
     gatherRows(all.sigma, 1, live, sigma);
   }
 
+  // Each live sample takes the appearance code of its ray's photo.
+  const int appearance_dims = field_.config().appearance_dims;
+  Eigen::MatrixXf appearance(appearance_dims, appearance_dims > 0 ? static_cast<Eigen::Index>(live.size()) : 0);
+  if (appearance_dims > 0)
+    for (std::size_t r = 0; r < ray_count; ++r) {
+      const Eigen::VectorXf code = field_.appearanceCode(static_cast<int>(pixels_[chosen[r]].view));
+      for (std::uint32_t k = live_begin[r]; k < live_begin[r + 1]; ++k) appearance.col(k) = code;
+    }
   Eigen::MatrixXf colour_input, rgb;
   Mlp::Cache colour_cache;
-  field_.evaluateColour(features, directions.data(), colour_input, rgb, &colour_cache);
+  field_.evaluateColour(features, directions.data(), appearance, colour_input, rgb, &colour_cache);
   stats.forward_seconds = secondsSince(start);
 
   // Render, loss and its gradient per ray.
@@ -216,10 +227,12 @@ StepStatistics GeometryTrainer::step() {
     s.loss += mse;
     const Eigen::Vector3f d_colour = (2.0f / 3.0f) * inverse_rays * error;
     float d_depth = 0.0f;
-    if (config_.depth_prior && rays[r].mvs_t > 0) {
-      const float e = (out.depth - rays[r].mvs_t) / depth_scale;
-      s.loss += config_.depth_weight * e * e;
-      d_depth = 2.0f * config_.depth_weight * e / depth_scale * inverse_rays;
+    const float prior_t = pixels_.priorT(pixel);
+    if (config_.depth_prior && prior_t > 0) {
+      const float weight = config_.depth_weight * pixel.depth_weight;
+      const float e = (out.depth - prior_t) / depth_scale;
+      s.loss += weight * e * e;
+      d_depth = 2.0f * weight * e / depth_scale * inverse_rays;
     }
     s.d_background += renderRayBackward(count, sigma.data() + begin, rgb.data() + 3 * begin, t.data() + begin,
                                         delta.data() + begin, out, d_colour, d_depth, d_sigma.data() + begin,
@@ -240,6 +253,13 @@ StepStatistics GeometryTrainer::step() {
   Eigen::MatrixXf d_colour_input, d_encoded;
   field_.colourNetwork().backward(colour_input, colour_cache, d_logits, colour_gradient_, &d_colour_input);
   Eigen::MatrixXf d_features = d_colour_input.topRows(field_.config().geometry_features);
+  if (appearance_dims > 0)
+    for (std::size_t r = 0; r < ray_count; ++r) {
+      if (static_cast<int>(pixels_[chosen[r]].view) >= field_.config().appearance_images) continue;
+      float* code_gradient = appearance_gradient_.data() + std::size_t(pixels_[chosen[r]].view) * appearance_dims;
+      for (std::uint32_t k = live_begin[r]; k < live_begin[r + 1]; ++k)
+        for (int j = 0; j < appearance_dims; ++j) code_gradient[j] += d_colour_input(field_.appearanceInputRow() + j, k);
+    }
   // trunc_exp: d(sigma)/d(raw) = sigma (the clamped exponential), as instant-ngp.
   for (std::size_t k = 0; k < live_count; ++k) d_features(0, static_cast<Eigen::Index>(k)) += d_sigma[k] * sigma[k];
   field_.densityNetwork().backward(encoded, density_cache, d_features, density_gradient_, &d_encoded);
@@ -253,6 +273,10 @@ StepStatistics GeometryTrainer::step() {
   density_adam_.step(field_.densityNetwork().parameters(), density_gradient_, lr);
   colour_adam_.step(field_.colourNetwork().parameters(), colour_gradient_, lr);
   background_adam_.step(field_.background(), background_gradient_, lr);
+  if (appearance_dims > 0) {
+    appearance_adam_.step(field_.appearanceCodes(), appearance_gradient_, lr);
+    std::fill(appearance_gradient_.begin(), appearance_gradient_.end(), 0.0f);
+  }
   grid_gradient_.clear();
   std::fill(density_gradient_.begin(), density_gradient_.end(), 0.0f);
   std::fill(colour_gradient_.begin(), colour_gradient_.end(), 0.0f);
@@ -269,6 +293,7 @@ void GeometryTrainer::save(Checkpoint& checkpoint) const {
   checkpoint.put("field.density", field_.densityNetwork().parameters());
   checkpoint.put("field.colour", field_.colourNetwork().parameters());
   checkpoint.put("field.background", field_.background());
+  checkpoint.put("field.appearance", field_.appearanceCodes());
   auto adam = [&](const std::string& name, const Adam& optimiser) {
     checkpoint.put(name + ".m", optimiser.firstMoment());
     checkpoint.put(name + ".v", optimiser.secondMoment());
@@ -278,6 +303,7 @@ void GeometryTrainer::save(Checkpoint& checkpoint) const {
   adam("adam.density", density_adam_);
   adam("adam.colour", colour_adam_);
   adam("adam.background", background_adam_);
+  adam("adam.appearance", appearance_adam_);
   checkpoint.put("occupancy", occupancy_.densities());
   checkpoint.meta()["iteration"] = iteration_;
   checkpoint.meta()["samples_per_ray"] = samples_per_ray_;
@@ -291,6 +317,7 @@ void GeometryTrainer::restore(const Checkpoint& checkpoint) {
   checkpoint.get("field.density", field_.densityNetwork().parameters());
   checkpoint.get("field.colour", field_.colourNetwork().parameters());
   checkpoint.get("field.background", field_.background());
+  if (!field_.appearanceCodes().empty()) checkpoint.get("field.appearance", field_.appearanceCodes());
   auto adam = [&](const std::string& name, Adam& optimiser) {
     checkpoint.get(name + ".m", optimiser.firstMoment());
     checkpoint.get(name + ".v", optimiser.secondMoment());
@@ -300,6 +327,7 @@ void GeometryTrainer::restore(const Checkpoint& checkpoint) {
   adam("adam.density", density_adam_);
   adam("adam.colour", colour_adam_);
   adam("adam.background", background_adam_);
+  if (!field_.appearanceCodes().empty()) adam("adam.appearance", appearance_adam_);
   checkpoint.get("occupancy", occupancy_.densities());
   occupancy_.rebuildBits();
   iteration_ = checkpoint.meta().at("iteration").get<int>();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "aerial_lift/core/error.h"
 #include "aerial_lift/field/spherical_harmonics.h"
 
 namespace aerial_lift {
@@ -19,7 +20,8 @@ nlohmann::json RadianceFieldConfig::toJson() const {
             {"base_resolution", grid.coarsest_resolution},
             {"finest_resolution", grid.finest_resolution}}},
           {"density_network", {{"n_neurons", density_hidden}, {"n_hidden_layers", 1}, {"n_output_dims", geometry_features}}},
-          {"colour_network", {{"n_neurons", colour_hidden}, {"n_hidden_layers", colour_hidden_layers}}}};
+          {"colour_network", {{"n_neurons", colour_hidden}, {"n_hidden_layers", colour_hidden_layers}}},
+          {"appearance", {{"n_dims", appearance_dims}, {"n_images", appearance_images}}}};
 }
 
 RadianceFieldConfig RadianceFieldConfig::fromJson(const nlohmann::json& json) {
@@ -34,6 +36,10 @@ RadianceFieldConfig RadianceFieldConfig::fromJson(const nlohmann::json& json) {
   config.geometry_features = json.at("density_network").value("n_output_dims", config.geometry_features);
   config.colour_hidden = json.at("colour_network").value("n_neurons", config.colour_hidden);
   config.colour_hidden_layers = json.at("colour_network").value("n_hidden_layers", config.colour_hidden_layers);
+  // Fields of runs from before the appearance codes have none.
+  const nlohmann::json appearance = json.value("appearance", nlohmann::json::object());
+  config.appearance_dims = appearance.value("n_dims", 0);
+  config.appearance_images = appearance.value("n_images", 0);
   return config;
 }
 
@@ -43,7 +49,23 @@ RadianceField::RadianceField(const RadianceFieldConfig& config, const SceneBox& 
       grid_(config.grid, box.extent(), seed),
       density_({config.grid.levels * config.grid.features_per_level, config.density_hidden, 1, config.geometry_features},
                seed + 1),
-      colour_({config.geometry_features + kShValues, config.colour_hidden, config.colour_hidden_layers, 3}, seed + 2) {}
+      colour_({config.geometry_features + kShValues + config.appearance_dims, config.colour_hidden,
+               config.colour_hidden_layers, 3},
+              seed + 2),
+      appearance_(static_cast<std::size_t>(std::max(0, config.appearance_dims) * std::max(0, config.appearance_images)), 0.0f) {}
+
+Eigen::VectorXf RadianceField::appearanceCode(int image) const {
+  const int dims = config_.appearance_dims;
+  Eigen::VectorXf code = Eigen::VectorXf::Zero(dims);
+  if (dims == 0 || config_.appearance_images == 0) return code;
+  if (image >= 0 && image < config_.appearance_images)
+    return Eigen::Map<const Eigen::VectorXf>(appearance_.data() + std::size_t(image) * dims, dims);
+  for (int k = 0; k < config_.appearance_images; ++k)
+    code += Eigen::Map<const Eigen::VectorXf>(appearance_.data() + std::size_t(k) * dims, dims);
+  return code / static_cast<float>(config_.appearance_images);
+}
+
+int RadianceField::appearanceInputRow() const { return config_.geometry_features + kShValues; }
 
 float RadianceField::density(float raw) const { return std::exp(std::clamp(raw + density_bias_, -15.0f, 15.0f)); }
 
@@ -61,15 +83,20 @@ void RadianceField::evaluateDensity(const std::vector<float>& positions, std::ve
   sigma = std::move(geometry.sigma);
 }
 
-void RadianceField::evaluateColour(const Eigen::MatrixXf& features, const float* directions, Eigen::MatrixXf& input,
-                                   Eigen::MatrixXf& rgb, Mlp::Cache* cache) const {
+void RadianceField::evaluateColour(const Eigen::MatrixXf& features, const float* directions,
+                                   const Eigen::MatrixXf& appearance, Eigen::MatrixXf& input, Eigen::MatrixXf& rgb,
+                                   Mlp::Cache* cache) const {
   const Eigen::Index n = features.cols();
-  const int g = config_.geometry_features;
-  input.resize(g + kShValues, n);
+  const int g = config_.geometry_features, a = config_.appearance_dims;
+  const bool shared = appearance.cols() == 1;
+  if (a > 0 && (appearance.rows() != a || (!shared && appearance.cols() != n)))
+    throw Error("evaluateColour: appearance codes of the wrong shape");
+  input.resize(g + kShValues + a, n);
   tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 4096), [&](const auto& range) {
     for (Eigen::Index i = range.begin(); i < range.end(); ++i) {
       input.col(i).head(g) = features.col(i);
       sphericalHarmonicsDegree4(directions + 3 * i, input.col(i).data() + g);
+      if (a > 0) input.col(i).tail(a) = appearance.col(shared ? 0 : i);
     }
   });
   colour_.forward(input, rgb, cache);

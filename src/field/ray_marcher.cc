@@ -34,8 +34,8 @@ void marchOne(const Ray& ray, const SceneBox& box, const OccupancyGrid& grid, co
               float offset, std::vector<float>& ts, std::vector<float>& deltas) {
   const Eigen::Vector3f origin = box.normalize(ray.origin);
   const Eigen::Vector3f direction = (ray.direction.cwiseQuotient(box.extent())).cast<float>();
-  const bool band = ray.mvs_t > 0;
-  const float band_low = ray.mvs_t - config.depth_band, band_high = ray.mvs_t + config.depth_band;
+  const bool band = ray.guide_t > 0;
+  const float band_low = ray.guide_t - config.depth_band, band_high = ray.guide_t + config.depth_band;
   auto stepAt = [&](float t) {
     float step = std::clamp(t * ray.cone, config.min_step, config.max_step);
     if (band && (t < band_low || t > band_high)) step *= config.coarse_factor;

@@ -14,6 +14,8 @@ constexpr std::size_t kSamples = 200000;  // reservoir of points the percentiles
 constexpr double kHorizontalMargin = 0.05;
 constexpr double kAboveHighestRoof = 10.0;
 constexpr double kBelowLowestGround = 2.0;
+constexpr std::size_t kSfmMinTrack = 3;
+constexpr double kSfmMaxErrorPx = 2.0;
 
 double percentile(std::vector<double> values, double p) {
   const std::size_t k = std::min(values.size() - 1, static_cast<std::size_t>(p * (values.size() - 1)));
@@ -22,7 +24,7 @@ double percentile(std::vector<double> values, double p) {
 }
 
 // Uniform sample of the scene's surface points in ENU: the dense cloud when there is one, else
-// pixels of the MVS depth maps back-projected.
+// pixels of the MVS depth maps back-projected, else the SfM points.
 std::vector<Eigen::Vector3d> sampleSurfacePoints(const Scene& scene) {
   std::vector<Eigen::Vector3d> reservoir;
   std::mt19937_64 random(1);
@@ -54,8 +56,12 @@ std::vector<Eigen::Vector3d> sampleSurfacePoints(const Scene& scene) {
         }
     }
   }
+  // Without MVS (a CPU-only reconstruction): the structure-from-motion points seen from 3 photos.
+  if (reservoir.empty())
+    for (const auto& [id, point] : scene.model().points)
+      if (point.track.size() >= kSfmMinTrack && point.error <= kSfmMaxErrorPx) offer(scene.georeference().modelToEnu(point.xyz));
   if (reservoir.size() < 100)
-    throw fileError(scene.root(), "too few surface points (dense cloud or MVS depth) to bound the scene");
+    throw fileError(scene.root(), "too few surface points (dense cloud, MVS depth or SfM points) to bound the scene");
   return reservoir;
 }
 

@@ -1,5 +1,6 @@
 #include "aerial_lift/field/trained_fields.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "aerial_lift/core/error.h"
@@ -38,6 +39,10 @@ TrainedFields TrainedFields::load(const Run& run) {
   checkpoint.get("field.density", fields.radiance->densityNetwork().parameters());
   checkpoint.get("field.colour", fields.radiance->colourNetwork().parameters());
   checkpoint.get("field.background", fields.radiance->background());
+  if (!fields.radiance->appearanceCodes().empty()) {
+    checkpoint.get("field.appearance", fields.radiance->appearanceCodes());
+    fields.appearance_images = geometry.at("appearance_images").get<std::vector<std::string>>();
+  }
   checkpoint.get("occupancy", fields.occupancy->densities());
   fields.occupancy->rebuildBits();
 
@@ -67,6 +72,11 @@ TrainedFields TrainedFields::load(const Run& run) {
     }
   }
   return fields;
+}
+
+int TrainedFields::appearanceIndex(const std::string& image_name) const {
+  const auto found = std::find(appearance_images.begin(), appearance_images.end(), image_name);
+  return found == appearance_images.end() ? -1 : static_cast<int>(found - appearance_images.begin());
 }
 
 std::uint32_t TrainedFields::instanceId(const float* output, const Eigen::Vector3f& position) const {

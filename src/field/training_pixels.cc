@@ -6,6 +6,7 @@
 
 #include "aerial_lift/core/progress.h"
 #include "aerial_lift/scene/scene.h"
+#include "aerial_lift/scene/sparse_depth.h"
 
 namespace aerial_lift {
 
@@ -27,13 +28,13 @@ const CameraRays& CameraRayCache::get(const Camera& camera) {
   return *table;
 }
 
-Ray pixelRay(const View& view, const CameraRays& rays, int pixel, const SceneBox& box, float depth_z) {
+Ray pixelRay(const View& view, const CameraRays& rays, int pixel, const SceneBox& box, float guide_z) {
   const Eigen::Vector3f& d = rays.direction(pixel);
   Ray ray;
   ray.origin = view.center;
   ray.direction = view.rotation.transpose() * d.cast<double>();
   ray.cone = rays.cone();
-  if (depth_z > 0) ray.mvs_t = depth_z / d.z();
+  if (guide_z > 0) ray.guide_t = guide_z / d.z();
   if (!clipRay(box, ray)) ray.t_near = ray.t_far = 0.0f;
   return ray;
 }
@@ -55,36 +56,62 @@ TrainingPixels::TrainingPixels(const Scene& scene, const std::vector<const View*
     const cv::Mat3b rgb = scene.loadImage(view);
     const cv::Mat1f depth = options.depth ? scene.loadDepth(view) : cv::Mat1f();
     const cv::Mat1b labels = options.semantic ? options.semantic(view) : cv::Mat1b();
+    std::vector<SparseDepthSample> sparse;
+    if (options.depth && options.sparse_depth && depth.empty()) sparse = sparseDepthSamples(scene, view);
+    const cv::Mat1f guide = sparse.empty() ? depth : sparseDepthGuide(sparse, view.width(), view.height());
     auto& out = per_view[index];
     const int n = view.width() * view.height();
-    out.reserve(n / stride + 1);
-    for (int p = static_cast<int>(index % stride); p < n; p += stride) {
+    out.reserve(n / stride + 1 + sparse.size());
+    const auto pixelAt = [&](int p) {
       const int r = p / view.width(), c = p % view.width();
       Pixel pixel;
       pixel.view = static_cast<std::uint32_t>(index);
       pixel.pixel = static_cast<std::uint32_t>(p);
       const cv::Vec3b& colour = rgb(r, c);
       for (int k = 0; k < 3; ++k) pixel.rgb[k] = colour[k];
-      if (!depth.empty()) pixel.depth_z = depth(r, c);
+      if (!depth.empty() && depth(r, c) > 0) pixel.depth_z = depth(r, c), pixel.depth_weight = 1.0f;
+      if (!guide.empty()) pixel.guide_z = guide(r, c);
       if (!labels.empty()) pixel.label = labels(r, c);
-      out.push_back(pixel);
+      return pixel;
+    };
+    // The strided pixels and, in pixel order among them, every pixel with sparse depth.
+    const auto withSparse = [](Pixel pixel, const SparseDepthSample& sample) {
+      pixel.depth_z = sample.depth_z;
+      pixel.depth_weight = sample.weight;
+      return pixel;
+    };
+    std::size_t next = 0;
+    for (int p = static_cast<int>(index % stride); p < n; p += stride) {
+      for (; next < sparse.size() && sparse[next].pixel < p; ++next)
+        out.push_back(withSparse(pixelAt(sparse[next].pixel), sparse[next]));
+      if (next < sparse.size() && sparse[next].pixel == p) out.push_back(withSparse(pixelAt(p), sparse[next++]));
+      else out.push_back(pixelAt(p));
     }
+    for (; next < sparse.size(); ++next) out.push_back(withSparse(pixelAt(sparse[next].pixel), sparse[next]));
     progress.advance();
   });
   for (auto& v : per_view) {
-    for (const Pixel& p : v) has_depth_ |= p.depth_z > 0;
+    for (const Pixel& p : v)
+      if (p.depth_z > 0) depth_pixels_.push_back(static_cast<std::uint32_t>(pixels_.size() + (&p - v.data())));
     pixels_.insert(pixels_.end(), v.begin(), v.end());
   }
+  depth_share_ = hasDenseDepth() ? 0.0 : options.depth_share;
 }
 
 void TrainingPixels::sample(std::size_t count, std::mt19937_64& random, std::vector<std::uint32_t>& out) const {
   std::uniform_int_distribution<std::uint32_t> any(0, static_cast<std::uint32_t>(pixels_.size() - 1));
   out.resize(count);
-  for (auto& k : out) k = any(random);
+  const std::size_t with_depth = depth_pixels_.empty() ? 0 : static_cast<std::size_t>(depth_share_ * count);
+  std::uniform_int_distribution<std::size_t> any_depth(0, depth_pixels_.empty() ? 0 : depth_pixels_.size() - 1);
+  for (std::size_t k = 0; k < count; ++k) out[k] = k < with_depth ? depth_pixels_[any_depth(random)] : any(random);
 }
 
 Ray TrainingPixels::ray(const Pixel& pixel, const SceneBox& box) const {
-  return pixelRay(*views_[pixel.view], *view_rays_[pixel.view], static_cast<int>(pixel.pixel), box, pixel.depth_z);
+  return pixelRay(*views_[pixel.view], *view_rays_[pixel.view], static_cast<int>(pixel.pixel), box, pixel.guide_z);
+}
+
+float TrainingPixels::priorT(const Pixel& pixel) const {
+  return pixel.depth_z > 0 ? pixel.depth_z / view_rays_[pixel.view]->direction(static_cast<int>(pixel.pixel)).z() : 0.0f;
 }
 
 const CameraRays& TrainingPixels::cameraRays(const Pixel& pixel) const { return *view_rays_[pixel.view]; }

@@ -2,48 +2,98 @@
 
 #include <tbb/parallel_for.h>
 
-#include "aerial_lift/field/volume_rendering.h"
+#include <algorithm>
+#include <cmath>
 
 namespace aerial_lift {
+
+namespace {
+
+// Rays stop once less than this much light would get past their samples (instant-ngp's inference
+// marching): the samples beyond would carry weights below it, under every weight floor used.
+constexpr float kTerminationTransmittance = 1e-4f;
+// Samples evaluated per ray and round: few first (most rays meet the surface early), more later.
+constexpr std::uint32_t kFirstRound = 8, kLargestRound = 64;
+
+}  // namespace
 
 void weightedSamples(const RadianceField& field, const OccupancyGrid& occupancy, const SceneBox& box,
                      const MarchingConfig& marching, const std::vector<Ray>& rays, float min_weight,
                      WeightedSamples& out) {
   RaySamples samples;
   marchRays(rays, box, occupancy, marching, false, 0, samples);
-  RadianceField::Geometry geometry;
-  field.evaluateGeometry(samples.positions.data(), samples.size(), geometry, nullptr);
   const std::size_t n = rays.size();
-  std::vector<float> weights(samples.size(), 0.0f);
-  out.opacity.assign(n, 0.0f);
-  tbb::parallel_for(std::size_t(0), n, [&](std::size_t r) {
-    const std::uint32_t begin = samples.ray_begin[r];
-    const std::size_t count = samples.ray_begin[r + 1] - begin;
-    const float remaining =
-        renderingWeights(count, geometry.sigma.data() + begin, samples.delta.data() + begin, weights.data() + begin);
-    out.opacity[r] = 1.0f - remaining;
-  });
-  out.ray_begin.assign(n + 1, 0);
-  std::vector<std::uint32_t> kept;
-  for (std::size_t r = 0; r < n; ++r) {
-    for (std::uint32_t s = samples.ray_begin[r]; s < samples.ray_begin[r + 1]; ++s)
-      if (weights[s] > min_weight) kept.push_back(s);
-    out.ray_begin[r + 1] = static_cast<std::uint32_t>(kept.size());
-  }
-  out.positions.resize(3 * kept.size());
-  out.weights.resize(kept.size());
-  out.t.resize(kept.size());
-  out.directions.resize(3 * kept.size());
-  out.geometry.resize(geometry.features.rows(), static_cast<Eigen::Index>(kept.size()));
-  tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t k) {
-    const std::uint32_t s = kept[k];
-    for (int a = 0; a < 3; ++a) {
-      out.positions[3 * k + a] = samples.positions[3 * s + a];
-      out.directions[3 * k + a] = samples.directions[3 * s + a];
+  // The densities are evaluated in rounds, a few samples of every ray still visible at a time.
+  std::vector<float> transmittance(n, 1.0f);
+  std::vector<std::uint32_t> cursor(samples.ray_begin.begin(), samples.ray_begin.end() - 1);
+  std::vector<std::uint32_t> active;
+  for (std::uint32_t r = 0; r < n; ++r)
+    if (samples.ray_begin[r + 1] > samples.ray_begin[r]) active.push_back(r);
+  struct Kept {
+    std::uint32_t sample;
+    float weight;
+    Eigen::Index column;  // in the round's features
+    std::size_t round;
+  };
+  std::vector<std::vector<Kept>> kept_of(n);
+  std::vector<Eigen::MatrixXf> round_features;
+  for (std::uint32_t round = kFirstRound; !active.empty(); round = std::min(kLargestRound, 2 * round)) {
+    std::vector<std::uint32_t> round_begin(active.size() + 1, 0), indices;
+    for (std::size_t a = 0; a < active.size(); ++a) {
+      const std::uint32_t r = active[a];
+      const std::uint32_t end = std::min(samples.ray_begin[r + 1], cursor[r] + round);
+      for (std::uint32_t s = cursor[r]; s < end; ++s) indices.push_back(s);
+      round_begin[a + 1] = static_cast<std::uint32_t>(indices.size());
     }
-    out.weights[k] = weights[s];
-    out.t[k] = samples.t[s];
-    out.geometry.col(static_cast<Eigen::Index>(k)) = geometry.features.col(s);
+    std::vector<float> positions(3 * indices.size());
+    for (std::size_t k = 0; k < indices.size(); ++k)
+      for (int c = 0; c < 3; ++c) positions[3 * k + c] = samples.positions[3 * indices[k] + c];
+    RadianceField::Geometry geometry;
+    field.evaluateGeometry(positions.data(), indices.size(), geometry, nullptr);
+    const std::size_t this_round = round_features.size();
+    tbb::parallel_for(std::size_t(0), active.size(), [&](std::size_t a) {
+      const std::uint32_t r = active[a];
+      float& t = transmittance[r];
+      for (std::uint32_t k = round_begin[a]; k < round_begin[a + 1]; ++k) {
+        const std::uint32_t s = indices[k];
+        const float alpha = 1.0f - std::exp(-geometry.sigma[k] * samples.delta[s]);
+        const float weight = t * alpha;
+        t *= 1.0f - alpha;
+        if (weight > min_weight) kept_of[r].push_back({s, weight, static_cast<Eigen::Index>(k), this_round});
+      }
+      cursor[r] += round_begin[a + 1] - round_begin[a];
+    });
+    round_features.push_back(std::move(geometry.features));
+    std::vector<std::uint32_t> still;
+    for (std::uint32_t r : active)
+      if (cursor[r] < samples.ray_begin[r + 1] && transmittance[r] >= kTerminationTransmittance) still.push_back(r);
+    active.swap(still);
+  }
+
+  out.opacity.resize(n);
+  out.ray_begin.assign(n + 1, 0);
+  for (std::size_t r = 0; r < n; ++r) {
+    out.opacity[r] = 1.0f - transmittance[r];
+    out.ray_begin[r + 1] = out.ray_begin[r] + static_cast<std::uint32_t>(kept_of[r].size());
+  }
+  const std::size_t total = out.ray_begin[n];
+  out.positions.resize(3 * total);
+  out.weights.resize(total);
+  out.t.resize(total);
+  out.directions.resize(3 * total);
+  out.geometry.resize(field.config().geometry_features, static_cast<Eigen::Index>(total));
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t r) {
+    std::uint32_t k = out.ray_begin[r];
+    for (const Kept& kept : kept_of[r]) {
+      for (int a = 0; a < 3; ++a) {
+        out.positions[3 * k + a] = samples.positions[3 * kept.sample + a];
+        out.directions[3 * k + a] = samples.directions[3 * kept.sample + a];
+      }
+      out.weights[k] = kept.weight;
+      out.t[k] = samples.t[kept.sample];
+      out.geometry.col(static_cast<Eigen::Index>(k)) = round_features[kept.round].col(kept.column);
+      ++k;
+    }
   });
 }
 

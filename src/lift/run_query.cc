@@ -1,8 +1,10 @@
 #include "aerial_lift/lift/run_query.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "aerial_lift/core/progress.h"
+#include "aerial_lift/densify/field_dense_cloud.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/field/trained_fields.h"
 #include "aerial_lift/lift/labelled_points.h"
@@ -12,10 +14,26 @@
 
 namespace aerial_lift {
 
+namespace {
+
+// The cloud to label: the one asked for, the scene's dense cloud, else the field's (densify).
+std::string cloudToLabel(const Scene& scene, const Run& run, const std::string& points_file) {
+  if (!points_file.empty()) return points_file;
+  if (scene.hasDensePoints() || !std::filesystem::exists(fieldDenseCloudPath(run))) return scene.inventory().dense_path.string();
+  return fieldDenseCloudPath(run).string();
+}
+
+std::unique_ptr<PointSource> openCloud(const Scene& scene, const std::string& name) {
+  return name.empty() ? scene.openDensePoints() : scene.openPointFile(name);
+}
+
+}  // namespace
+
 QueryStatistics queryRun(const Scene& scene, Run& run, const std::string& points_file,
                          const BuildingCleanupOptions& cleanup_options) {
   const TrainedFields fields = TrainedFields::load(run);
-  auto source = points_file.empty() ? scene.openDensePoints() : scene.openPointFile(points_file);
+  const std::string source_name = cloudToLabel(scene, run, points_file);
+  auto source = openCloud(scene, source_name);
   QueryStatistics statistics;
   PointChunk labelled = queryPoints(fields, scene.trainViews(), *source, statistics);
   BuildingCleanupStatistics cleanup = cleanBuildingIds(labelled, fields.building_class, cleanup_options);
@@ -40,10 +58,24 @@ QueryStatistics queryRun(const Scene& scene, Run& run, const std::string& points
                         {"pieces_split_off", cleanup.pieces_split_off},
                         {"fragments_attached", cleanup.fragments_attached},
                         {"fragments_dropped", cleanup.fragments_dropped},
-                        {"source", points_file.empty() ? scene.inventory().dense_path.string() : points_file},
+                        {"source", source_name},
                         {"seconds", statistics.seconds}};
   run.save();
   return statistics;
+}
+
+std::uint64_t writeUnlabelledCloud(const Scene& scene, Run& run) {
+  const std::string source_name = cloudToLabel(scene, run, "");
+  auto source = openCloud(scene, source_name);
+  PointChunk points = readAllPoints(*source);
+  points.classes.assign(points.size(), static_cast<std::uint8_t>(scene.classes().unlabelled()));
+  points.building_ids.assign(points.size(), 0);
+  points.confidences.assign(points.size(), 0);
+  writeLabelledPoints(labelledPointsPath(run), points);
+  run.stage("query") = {{"status", "done"}, {"points", points.size()}, {"labels", "none"}, {"source", source_name}};
+  run.save();
+  Progress::message("query", std::to_string(points.size()) + " points kept with their colours, unlabelled (no semantic field)");
+  return points.size();
 }
 
 }  // namespace aerial_lift

@@ -7,3 +7,8 @@ aerial_lift_target_defaults(aerial_lift_testing)
 add_executable(write_mini_scene write_mini_scene.cc)
 target_link_libraries(write_mini_scene PRIVATE aerial_lift_testing)
 aerial_lift_target_defaults(write_mini_scene)
+
+# The stand-in segmenter and SAM of the tests on real photos (tests/support/stand_in_labeller.cc).
+add_executable(stand_in_labeller stand_in_labeller.cc)
+target_link_libraries(stand_in_labeller PRIVATE aerial_lift_scene aerial_lift_core)
+aerial_lift_target_defaults(stand_in_labeller)

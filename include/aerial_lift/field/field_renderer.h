@@ -1,5 +1,6 @@
 #pragma once
-// Renders trained fields along rays and into whole views: RGB, expected depth, opacity, the
+// Renders trained fields along rays and into whole views: RGB (in a photo's appearance), expected
+// depth, opacity, the
 // semantic argmax with its confidence (max softmax), and the building id from the instance field
 // (for pixels the semantic field calls building). Views can be the scene's or any camera (the far
 // views of label fusion).
@@ -37,7 +38,10 @@ class FieldRenderer {
  public:
   explicit FieldRenderer(const TrainedFields& fields);
 
-  void renderRays(const std::vector<Ray>& rays, RayOutputs& out) const;
+  // `appearance`: the appearance code the colours are rendered with; empty: the mean of the
+  // training photos' codes.
+  void renderRays(const std::vector<Ray>& rays, RayOutputs& out, const Eigen::VectorXf& appearance = {}) const;
+  // A training photo with its own appearance code, any other view with the mean code.
   RenderedView render(const View& view) const;
 
  private:

@@ -1,8 +1,9 @@
 #pragma once
-// The geometry stage: trains the radiance field on the training views' colours with the MVS depth
-// prior (L2 on the expected depth where MVS depth is valid, weight lambda_d; switchable off), using
-// MVS-guided sampling and an occupancy grid seeded from the MVS surface. One call of step() is one
-// iteration: sample rays, march, evaluate, render, backpropagate, Adam, occupancy update.
+// The geometry stage: trains the radiance field (and the training views' appearance codes) on the
+// training views' colours with the depth prior — MVS depth, or the sparse depth of the SfM tracks
+// where a view has none (L2 on the expected depth, weighted per pixel, lambda_d; switchable off),
+// using depth-guided sampling and an occupancy grid seeded from a dense depth surface. One call of
+// step() is one iteration: sample rays, march, evaluate, render, backpropagate, Adam, occupancy update.
 
 #include <chrono>
 #include <memory>
@@ -66,9 +67,9 @@ class GeometryTrainer {
   RadianceField& field_;
   GeometryTrainingConfig config_;
   OccupancyGrid& occupancy_;
-  Adam grid_adam_, density_adam_, colour_adam_, background_adam_;
+  Adam grid_adam_, density_adam_, colour_adam_, background_adam_, appearance_adam_;
   SparseGridGradient grid_gradient_;
-  std::vector<float> density_gradient_, colour_gradient_, background_gradient_;
+  std::vector<float> density_gradient_, colour_gradient_, background_gradient_, appearance_gradient_;
   std::mt19937_64 random_;
   int iteration_ = 0;
   double samples_per_ray_ = 64.0;  // running mean, sizes the next batch

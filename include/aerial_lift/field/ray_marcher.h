@@ -17,7 +17,9 @@ struct Ray {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();     // ENU metres
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  // ENU, unit length
   float t_near = 0.0f, t_far = 0.0f;  // the part inside the box, metres
-  float mvs_t = 0.0f;                 // MVS depth as a distance along the ray; 0 = none
+  // Where the surface is expected, as a distance along the ray (MVS depth, or the guide interpolated
+  // from the SfM points): the marcher samples densely around it; 0 = no guide.
+  float guide_t = 0.0f;
   float cone = 0.0f;                  // angular size of the pixel, radians
 };
 

@@ -28,7 +28,8 @@ struct SceneBox {
   // (t_near >= 0), or false when it misses.
   bool clip(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double& t_near, double& t_far) const;
 
-  // From the scene's dense cloud (or, without one, the back-projected MVS depth of the views).
+  // From the scene's dense cloud (or, without one, the back-projected MVS depth of the views, or
+  // without either the SfM points seen from three photos at least).
   static SceneBox fromScene(const Scene& scene);
   nlohmann::json toJson() const;
   static SceneBox fromJson(const nlohmann::json& json);

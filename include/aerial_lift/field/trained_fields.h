@@ -22,6 +22,7 @@ struct TrainedFields {
   SceneBox box;
   MarchingConfig marching;
   std::unique_ptr<RadianceField> radiance;
+  std::vector<std::string> appearance_images;  // the photos with an appearance code, in code order
   std::unique_ptr<OccupancyGrid> occupancy;
   std::unique_ptr<LabelField> semantic;  // null until the semantic stage is done
   std::unique_ptr<LabelField> instance;  // null until the instance stage is done
@@ -31,6 +32,8 @@ struct TrainedFields {
 
   // Loads every finished stage; Error when the geometry stage is not done.
   static TrainedFields load(const Run& run);
+  // The index of the named photo's appearance code, -1 (the mean code) for any other view.
+  int appearanceIndex(const std::string& image_name) const;
   // Building id of an instance output at a surface point (normalised box coordinates): prototype
   // index + 1; 0 = none.
   std::uint32_t instanceId(const float* output, const Eigen::Vector3f& position) const;

@@ -1,8 +1,10 @@
 #pragma once
 // The supervision the fields train on, gathered once from the training views: for each kept
-// pixel its colour, its MVS depth as a distance along its ray, and its semantic label; rays are
-// rebuilt on demand from per-camera direction tables (distortion included). A memory budget caps
-// how many pixels are kept (an even subsample of every view), so large surveys still fit.
+// pixel its colour, its depth prior as a distance along its ray — MVS depth, or for a view without
+// it the sparse depth of the SfM points it sees (sparse_depth.h), with their weights — and its
+// semantic label; rays are rebuilt on demand from per-camera direction tables (distortion
+// included). A memory budget caps how many pixels are kept (an even subsample of every view, and
+// every pixel with sparse depth), so large surveys still fit.
 
 #include <cstdint>
 #include <functional>
@@ -46,11 +48,16 @@ class CameraRayCache {
   std::unordered_map<std::uint32_t, std::unique_ptr<CameraRays>> tables_;
 };
 
-// A ray through a pixel of a view (clipped to the box; mvs_t from `depth` when > 0).
-Ray pixelRay(const View& view, const CameraRays& rays, int pixel, const SceneBox& box, float depth_z = 0.0f);
+// A ray through a pixel of a view (clipped to the box; guide_t from the camera-frame `guide_z` when > 0).
+Ray pixelRay(const View& view, const CameraRays& rays, int pixel, const SceneBox& box, float guide_z = 0.0f);
 
 struct TrainingPixelsOptions {
   bool depth = true;
+  // Views without MVS depth take the sparse depth of the SfM tracks.
+  bool sparse_depth = true;
+  // Where few pixels have depth (sparse depth), this share of every batch is drawn from them, so that
+  // the depth prior acts in every step.
+  double depth_share = 0.25;
   // Semantic labels per view (class ids, 0 = unlabelled); empty function = no labels.
   std::function<cv::Mat1b(const View&)> semantic;
   std::size_t memory_budget_bytes = std::size_t(4) << 30;
@@ -63,7 +70,9 @@ class TrainingPixels {
     std::uint32_t pixel = 0;  // row * width + column
     std::uint8_t rgb[3] = {0, 0, 0};
     std::uint8_t label = 0;
-    float depth_z = 0.0f;     // MVS camera-frame depth in metres, 0 = none
+    float depth_z = 0.0f;       // camera-frame depth prior in metres, 0 = none
+    float depth_weight = 0.0f;  // its weight: 1 for MVS depth, 0..1 for sparse depth
+    float guide_z = 0.0f;       // camera-frame depth the ray's samples gather around (sparseDepthGuide), 0 = none
   };
 
   TrainingPixels(const Scene& scene, const std::vector<const View*>& views, const TrainingPixelsOptions& options);
@@ -73,11 +82,17 @@ class TrainingPixels {
   const Pixel& operator[](std::size_t k) const { return pixels_[k]; }
   // Fraction of each view's pixels kept (1 = all).
   double keptFraction() const { return kept_fraction_; }
-  bool hasDepth() const { return has_depth_; }
+  bool hasDepth() const { return !depth_pixels_.empty(); }
+  // Whether most pixels have depth (MVS) rather than a few (the SfM tracks).
+  bool hasDenseDepth() const { return depth_pixels_.size() * 2 >= pixels_.size(); }
 
-  // `count` random pixels (indices into this set).
+  // `count` random pixels (indices into this set); with sparse depth, depth_share of them among the
+  // pixels with depth.
   void sample(std::size_t count, std::mt19937_64& random, std::vector<std::uint32_t>& out) const;
+  // The pixel's ray, guided by its guide depth.
   Ray ray(const Pixel& pixel, const SceneBox& box) const;
+  // Its depth prior as a distance along the ray (0 = none).
+  float priorT(const Pixel& pixel) const;
   const CameraRays& cameraRays(const Pixel& pixel) const;
 
  private:
@@ -85,8 +100,9 @@ class TrainingPixels {
   std::vector<const CameraRays*> view_rays_;
   CameraRayCache cache_;
   std::vector<Pixel> pixels_;
+  std::vector<std::uint32_t> depth_pixels_;  // indices of the pixels with depth
   double kept_fraction_ = 1.0;
-  bool has_depth_ = false;
+  double depth_share_ = 0.0;
 };
 
 }  // namespace aerial_lift

@@ -5,6 +5,7 @@
 // afterwards, whatever happens.
 
 #include <filesystem>
+#include <functional>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -13,8 +14,15 @@
 
 namespace aerial_lift {
 
-// Errors: a command without {in} or {out}, a failing command (its exit code), a missing or
-// unreadable output, a map of the wrong size or with class ids outside 0..class_count-1.
+// The protocol itself: writes IN, runs the command and hands OUT to `read` before the scratch
+// folder goes. `what` names the command in messages ("segmenter", "SAM"). Errors: a command
+// without {in} or {out}, a failing command (its exit code).
+void runLabelCommand(const std::string& what, const std::string& command, const std::vector<SegmenterCamera>& cameras,
+                     const std::vector<cv::Mat3b>& images, const std::filesystem::path& scratch_parent,
+                     const std::function<void(const std::filesystem::path& out)>& read);
+
+// A segmenter's class maps. Errors: those of runLabelCommand, a missing or unreadable output, a
+// map of the wrong size or with class ids outside 0..class_count-1.
 std::vector<cv::Mat1b> runSegmenter(const std::string& command, const std::vector<SegmenterCamera>& cameras,
                                     const std::vector<cv::Mat3b>& images, int class_count,
                                     const std::filesystem::path& scratch_parent);

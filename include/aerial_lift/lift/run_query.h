@@ -13,8 +13,14 @@ namespace aerial_lift {
 class Run;
 class Scene;
 
-// `points_file` empty: the scene's dense cloud; else a .ply or .las in the model frame.
+// `points_file` empty: the scene's dense cloud, or without one the field's (RUN/points/field_dense.ply,
+// densify); else a .ply or .las in the model frame.
 QueryStatistics queryRun(const Scene& scene, Run& run, const std::string& points_file = "",
                          const BuildingCleanupOptions& cleanup = {});
+
+// For a run without a semantic field (a survey without labels): the same cloud, in ENU with its
+// colours, every point unlabelled and without a building, as RUN/points/labelled.ply, so that it
+// exports like a labelled one (stage "query" records labels "none"). Returns the point count.
+std::uint64_t writeUnlabelledCloud(const Scene& scene, Run& run);
 
 }  // namespace aerial_lift

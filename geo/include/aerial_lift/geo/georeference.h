@@ -18,7 +18,9 @@ namespace aerial_lift {
 class Georeference {
  public:
   // {"origin": {"lat", "lon", "height"}, "model_to_enu": {"scale", "rotation", "translation"},
-  //  "crs": optional, as resolveCrs() accepts}. Errors name the file and the problem in one line.
+  //  "crs": optional, as resolveCrs() accepts, "provenance": optional object saying how it was made
+  //  (e.g. {"method": "gps", "median_residual_m": 1.2} or {"method": "origin", "scale_known": false})}.
+  // Errors name the file and the problem in one line.
   static Georeference fromJsonFile(const std::filesystem::path& path);
   static Georeference fromJson(const nlohmann::json& json, const std::string& source_for_errors);
   // The ENU frame at this origin is the model frame (identity similarity); `crs`, when given, is the
@@ -27,6 +29,11 @@ class Georeference {
   nlohmann::json toJson() const;
 
   const GeodeticPoint& origin() const { return origin_; }
+  // How the georeference was made (an empty object when geo.json does not say).
+  const nlohmann::json& provenance() const { return provenance_; }
+  void setProvenance(nlohmann::json provenance) { provenance_ = std::move(provenance); }
+  // False when the model was placed without GPS or control points: its distances are model units.
+  bool scaleKnown() const { return provenance_.value("scale_known", true); }
   const Similarity3& modelToEnuTransform() const { return model_to_enu_; }
 
   Eigen::Vector3d modelToEnu(const Eigen::Vector3d& model) const;
@@ -51,6 +58,7 @@ class Georeference {
   GeographicLib::LocalCartesian enu_frame_;
   std::optional<Crs> forced_crs_;
   Crs default_crs_;
+  nlohmann::json provenance_ = nlohmann::json::object();
 };
 
 }  // namespace aerial_lift

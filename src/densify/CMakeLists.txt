@@ -1,0 +1,3 @@
+aerial_lift_library(aerial_lift_densify
+  SOURCES depth_map_fusion.cc field_dense_cloud.cc
+  DEPENDS aerial_lift_fusion aerial_lift_field aerial_lift_scene aerial_lift_pointcloud aerial_lift_core aerial_lift_pcl TBB::tbb opencv_core)

@@ -1,0 +1,252 @@
+#include "aerial_lift/reconstruct/sfm_reconstruction.h"
+
+#include <Eigen/Geometry>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include "aerial_lift/core/error.h"
+#include "aerial_lift/core/json_file.h"
+#include "aerial_lift/core/progress.h"
+#include "aerial_lift/geo/georeference.h"
+#include "aerial_lift/reconstruct/colmap_runner.h"
+#include "aerial_lift/reconstruct/photo_import.h"
+#include "aerial_lift/scene/colmap_model_io.h"
+
+namespace aerial_lift {
+namespace {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kExhaustiveBlock = 50;       // COLMAP's exhaustive matcher works in blocks of 50 images
+constexpr double kSpatialRadiusM = 500.0;  // spatial matching: neighbours within this (GPS)
+constexpr int kSpatialNeighbours = 50;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// Removes the partial scene unless the reconstruction completes.
+struct PartialFolder {
+  fs::path path;
+  bool keep = false;
+  ~PartialFolder() {
+    std::error_code ec;
+    if (!keep) fs::remove_all(path, ec);
+  }
+};
+
+std::string threads(const ReconstructOptions& options) { return std::to_string(options.threads > 0 ? options.threads : -1); }
+
+void extractFeatures(const ColmapRunner& colmap, const fs::path& database, const fs::path& images,
+                     const std::vector<SurveyPhoto>& photos, const ReconstructOptions& options) {
+  std::map<std::string, std::vector<std::string>> bodies;
+  for (const SurveyPhoto& photo : photos) bodies[photo.camera].push_back(photo.name);
+  int body = 0;
+  for (const auto& [camera, names] : bodies) {
+    const fs::path list = colmap.logFolder().parent_path() / ("camera_" + std::to_string(++body) + ".txt");
+    std::ofstream(list) << [&] {
+      std::string text;
+      for (const std::string& name : names) text += name + "\n";
+      return text;
+    }();
+    Progress::message("reconstruct", "camera " + std::to_string(body) + ": " + camera + ", " + std::to_string(names.size()) + " photos");
+    colmap.run("feature_extractor",
+               {{"database_path", database.string()}, {"image_path", images.string()}, {"image_list_path", list.string()},
+                {"ImageReader.single_camera", "1"}, {"ImageReader.camera_model", options.camera_model},
+                {"SiftExtraction.use_gpu", "0"}, {"SiftExtraction.num_threads", threads(options)},
+                {"SiftExtraction.max_num_features", std::to_string(options.max_features)}},
+               "features (camera " + std::to_string(body) + ")", names.size(), "photos", "Processed file \\[(\\d+)/");
+  }
+}
+
+std::string matchFeatures(const ColmapRunner& colmap, const fs::path& database, std::size_t photos, std::size_t with_gps,
+                          const ReconstructOptions& options) {
+  std::string matcher = options.matcher;
+  if (matcher == "auto")
+    matcher = photos <= static_cast<std::size_t>(options.exhaustive_limit) ? "exhaustive"
+              : with_gps * 2 >= photos                                     ? "spatial"
+                                                                            : "sequential";
+  if (matcher == "spatial" && with_gps < photos / 2)
+    throw Error("spatial matching needs the photos' GPS, and only " + std::to_string(with_gps) + " of " +
+                std::to_string(photos) + " have it: use --matcher exhaustive or sequential");
+  const ColmapOptions common = {{"database_path", database.string()}, {"SiftMatching.use_gpu", "0"},
+                                {"SiftMatching.num_threads", threads(options)}};
+  ColmapOptions step = common;
+  if (matcher == "exhaustive") {
+    const std::size_t blocks = (photos + kExhaustiveBlock - 1) / kExhaustiveBlock;
+    colmap.run("exhaustive_matcher", step, "matching (exhaustive)", blocks * blocks, "blocks", "(Matching block) \\[");
+  } else if (matcher == "spatial") {
+    step.insert(step.end(), {{"SpatialMatching.is_gps", "1"},
+                             {"SpatialMatching.max_num_neighbors", std::to_string(kSpatialNeighbours)},
+                             {"SpatialMatching.max_distance", std::to_string(kSpatialRadiusM)}});
+    colmap.run("spatial_matcher", step, "matching (spatial, GPS)", photos, "photos", "Matching image \\[(\\d+)/");
+  } else if (matcher == "sequential") {
+    colmap.run("sequential_matcher", step, "matching (sequential)", photos, "photos", "Matching image \\[(\\d+)/");
+  } else {
+    throw Error("unknown matcher \"" + matcher + "\" (auto, exhaustive, spatial or sequential)");
+  }
+  return matcher;
+}
+
+// The model of the mapper's output with the most registered images.
+SparseModel largestModel(const fs::path& sparse, std::size_t* models) {
+  SparseModel best;
+  *models = 0;
+  if (fs::is_directory(sparse))
+    for (const auto& entry : fs::directory_iterator(sparse)) {
+      if (!entry.is_directory() || !fs::exists(entry.path() / "images.bin")) continue;
+      ++*models;
+      SparseModel model = readSparseModelBinary(entry.path());
+      if (model.images.size() > best.images.size()) best = std::move(model);
+    }
+  return best;
+}
+
+// Upright placement without GPS: the mean viewing direction of the photos points down, the camera
+// centres' centroid at the origin; scale and heading stay the model's.
+Similarity3 uprightPlacement(const SparseModel& model) {
+  Eigen::Vector3d viewing = Eigen::Vector3d::Zero(), centroid = Eigen::Vector3d::Zero();
+  for (const auto& [id, image] : model.images) {
+    viewing += image.rotationMatrix().transpose() * Eigen::Vector3d::UnitZ();
+    centroid += image.center();
+  }
+  centroid /= static_cast<double>(model.images.size());
+  Similarity3 placement;
+  placement.rotation = Eigen::Quaterniond::FromTwoVectors(viewing.normalized(), -Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  placement.translation = -(placement.rotation * centroid);
+  return placement;
+}
+
+nlohmann::json modelFigures(const SparseModel& model) {
+  double error_sum = 0;
+  std::size_t observations = 0;
+  for (const auto& [id, point] : model.points) {
+    error_sum += point.error * point.track.size();
+    observations += point.track.size();
+  }
+  return {{"registered", model.images.size()},
+          {"cameras", model.cameras.size()},
+          {"points", model.points.size()},
+          {"observations", observations},
+          {"mean_reprojection_error_px", observations ? error_sum / observations : 0.0},
+          {"mean_track_length", model.points.empty() ? 0.0 : double(observations) / model.points.size()}};
+}
+
+}  // namespace
+
+nlohmann::json reconstructScene(const fs::path& photos_folder, const fs::path& scene, const ReconstructOptions& options) {
+  if (fs::exists(scene)) throw fileError(scene, "exists already: choose another --out (or remove it)");
+  PartialFolder work{fs::path(scene.string() + ".partial")};
+  fs::remove_all(work.path);
+  fs::create_directories(work.path);
+  nlohmann::json report = {{"photos_folder", fs::absolute(photos_folder).lexically_normal().string()}};
+  nlohmann::json seconds = nlohmann::json::object();
+
+  auto start = Clock::now();
+  const std::vector<SurveyPhoto> photos = importPhotos(photos_folder, work.path / "images", {options.max_size});
+  std::size_t with_gps = 0;
+  for (const SurveyPhoto& photo : photos) with_gps += photo.metadata.gps.has_value();
+  if (with_gps < 3 && !options.origin)
+    throw fileError(photos_folder, std::to_string(with_gps) + " of " + std::to_string(photos.size()) +
+                                       " photos have a GPS position in their EXIF: give --origin LAT,LON[,H] to place "
+                                       "the model (its scale is then unknown)");
+  seconds["import"] = secondsSince(start);
+
+  const ColmapRunner colmap(work.path / "colmap" / "logs");
+  const fs::path database = work.path / "colmap" / "database.db";
+  start = Clock::now();
+  extractFeatures(colmap, database, work.path / "images", photos, options);
+  seconds["features"] = secondsSince(start);
+  start = Clock::now();
+  report["matcher"] = matchFeatures(colmap, database, photos.size(), with_gps, options);
+  seconds["matching"] = secondsSince(start);
+  start = Clock::now();
+  fs::create_directories(work.path / "colmap" / "sparse");
+  colmap.run("mapper",
+             {{"database_path", database.string()}, {"image_path", (work.path / "images").string()},
+              {"output_path", (work.path / "colmap" / "sparse").string()}, {"Mapper.num_threads", threads(options)}},
+             "mapping", photos.size(), "photos", "Registering image #\\d+ \\((\\d+)\\)");
+  seconds["mapping"] = secondsSince(start);
+
+  std::size_t models = 0;
+  const SparseModel model = largestModel(work.path / "colmap" / "sparse", &models);
+  const std::size_t needed = static_cast<std::size_t>(std::ceil(options.min_registered_fraction * photos.size()));
+  if (model.images.size() < std::max<std::size_t>(needed, 2))
+    throw Error("COLMAP registered only " + std::to_string(model.images.size()) + " of " + std::to_string(photos.size()) +
+                " photos (at least " + std::to_string(needed) + " needed): do the photos overlap enough? (logs: " +
+                colmap.logFolder().string() + ")");
+  fs::create_directories(work.path / "sparse");
+  for (const auto& entry : fs::directory_iterator(work.path / "colmap" / "sparse"))
+    if (fs::exists(entry.path() / "images.bin") && readSparseModelBinary(entry.path()).images.size() == model.images.size()) {
+      for (const char* file : {"cameras.bin", "images.bin", "points3D.bin"})
+        fs::copy_file(entry.path() / file, work.path / "sparse" / file, fs::copy_options::overwrite_existing);
+      break;
+    }
+  report["photos"] = photos.size();
+  report["models"] = models;
+  report["model"] = modelFigures(model);
+
+  // Georeference.
+  std::map<std::string, const SurveyPhoto*> by_name;
+  for (const SurveyPhoto& photo : photos) by_name[photo.name] = &photo;
+  std::vector<Eigen::Vector3d> centres;
+  std::vector<GeodeticPoint> positions;
+  for (const auto& [id, image] : model.images) {
+    const auto found = by_name.find(image.name);
+    if (found == by_name.end() || !found->second->metadata.gps) continue;
+    centres.push_back(image.center());
+    positions.push_back(*found->second->metadata.gps);
+  }
+  GeodeticPoint origin;
+  if (options.origin) {
+    origin = *options.origin;
+  } else {
+    for (const GeodeticPoint& p : positions) origin.lat += p.lat, origin.lon += p.lon, origin.height += p.height;
+    origin.lat /= positions.size(), origin.lon /= positions.size(), origin.height /= positions.size();
+  }
+  nlohmann::json geo = Georeference::atOrigin(origin.lat, origin.lon, origin.height).toJson();
+  if (positions.size() >= 3) {
+    const Georeference frame = Georeference::atOrigin(origin.lat, origin.lon, origin.height);
+    std::vector<Eigen::Vector3d> enu;
+    for (const GeodeticPoint& p : positions) enu.push_back(frame.geodeticToEnu(p));
+    const GpsAlignment alignment = alignToGps(centres, enu, options.gps);
+    std::size_t inliers = 0;
+    for (bool inlier : alignment.inlier) inliers += inlier;
+    double largest = 0;
+    for (double r : alignment.residual_m) largest = std::max(largest, r);
+    const Similarity3& s = alignment.model_to_enu;
+    geo["model_to_enu"] = {{"scale", s.scale},
+                           {"rotation", {{s.rotation(0, 0), s.rotation(0, 1), s.rotation(0, 2)},
+                                         {s.rotation(1, 0), s.rotation(1, 1), s.rotation(1, 2)},
+                                         {s.rotation(2, 0), s.rotation(2, 1), s.rotation(2, 2)}}},
+                           {"translation", {s.translation.x(), s.translation.y(), s.translation.z()}}};
+    geo["provenance"] = {{"method", "gps"},
+                         {"photos_with_gps", positions.size()},
+                         {"inliers", inliers},
+                         {"median_residual_m", alignment.median_residual_m},
+                         {"max_residual_m", largest},
+                         {"rms_horizontal_m", alignment.rms_horizontal_m},
+                         {"rms_vertical_m", alignment.rms_vertical_m},
+                         {"scale_known", true}};
+  } else {
+    const Similarity3 s = uprightPlacement(model);
+    geo["model_to_enu"]["rotation"] = {{s.rotation(0, 0), s.rotation(0, 1), s.rotation(0, 2)},
+                                       {s.rotation(1, 0), s.rotation(1, 1), s.rotation(1, 2)},
+                                       {s.rotation(2, 0), s.rotation(2, 1), s.rotation(2, 2)}};
+    geo["model_to_enu"]["translation"] = {s.translation.x(), s.translation.y(), s.translation.z()};
+    geo["provenance"] = {{"method", "origin"}, {"scale_known", false},
+                         {"note", "no GPS: placed upright at the origin, scale and heading are the model's own"}};
+    Progress::message("reconstruct", "no GPS: the model is placed upright at --origin; its scale (model units, not "
+                                     "metres) and heading are unknown");
+  }
+  writeJsonFile(work.path / "geo.json", geo);
+  report["georeference"] = geo["provenance"];
+  report["seconds"] = seconds;
+  writeJsonFile(work.path / "reconstruction.json", report);
+  fs::rename(work.path, scene);
+  work.keep = true;
+  return report;
+}
+
+}  // namespace aerial_lift
