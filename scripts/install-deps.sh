@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs everything aerial_lift needs on a fresh Debian 12 machine: the build toolchain, the
-# libraries (all Debian packages), the tools the test suite checks our files with (COLMAP, Draco,
-# GDAL, PROJ, PostGIS, Chromium) and the npm packages of tests/js. Run as root (or with sudo).
+# libraries (all Debian packages), COLMAP (structure from motion for `reconstruct`), the tools the
+# test suite checks our files with (Draco, GDAL, PROJ, exiftool, PostGIS, Chromium) and the npm
+# packages of tests/js. Run as root; as another user it calls sudo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -14,8 +15,9 @@ $SUDO apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config git ca-certificates \
   libpcl-dev libcgal-dev libgeographiclib-dev libopenmesh-dev libdraco-dev libeigen3-dev \
   libopencv-dev libtbb-dev libgdal-dev nlohmann-json3-dev libcli11-dev libembree-dev \
-  libnanoflann-dev libgtest-dev libgmock-dev libpq-dev \
-  colmap draco gdal-bin python3-gdal proj-bin postgresql-15-postgis-3 chromium fonts-dejavu-core
+  libnanoflann-dev libgtest-dev libgmock-dev libpq-dev libexiv2-dev \
+  colmap draco gdal-bin python3-gdal proj-bin libimage-exiftool-perl postgresql-15-postgis-3 chromium \
+  fonts-dejavu-core
 # Node.js for the independent JavaScript readers (the machine's own Node.js if it has one).
 if ! command -v npm >/dev/null 2>&1; then
   $SUDO apt-get install -y --no-install-recommends nodejs npm

@@ -116,8 +116,8 @@ Crs crsFromDefinition(const std::string& definition) {
     throw Error("CRS " + shown(text) + " (" + srs.GetName() + ") is not in metres; only metric CRSs are supported");
   int epsg = epsgOf(srs, nullptr);
   int horizontal = srs.IsCompound() ? epsgOf(srs, "PROJCS") : epsg;
-  const int vertical = srs.IsCompound() ? epsgOf(srs, "VERT_CS") : 0;
-  if (epsg == 0 || horizontal == 0) {
+  int vertical = srs.IsCompound() ? epsgOf(srs, "VERT_CS") : 0;
+  if (epsg == 0 || horizontal == 0 || (srs.IsCompound() && vertical == 0)) {
     // A WKT without authority codes: the EPSG CRS GDAL finds it equal to.
     int matches = 0;
     int* confidences = nullptr;
@@ -126,6 +126,7 @@ Crs crsFromDefinition(const std::string& definition) {
       const auto* best = OGRSpatialReference::FromHandle(found[0]);
       epsg = epsgOf(*best, nullptr);
       if (horizontal == 0) horizontal = best->IsCompound() ? epsgOf(*best, "PROJCS") : epsg;
+      if (vertical == 0 && best->IsCompound()) vertical = epsgOf(*best, "VERT_CS");
     }
     OSRFreeSRSArray(found);
     CPLFree(confidences);

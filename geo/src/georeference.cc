@@ -168,9 +168,19 @@ Georeference Georeference::fromJson(const json& geo, const std::string& source) 
 }
 
 Georeference Georeference::atOrigin(double lat, double lon, double height, std::optional<Crs> crs) {
+  return fromModelToEnu({lat, lon, height}, Similarity3::identity(), std::move(crs));
+}
+
+Georeference Georeference::fromModelToEnu(const GeodeticPoint& origin, const Similarity3& model_to_enu,
+                                          std::optional<Crs> crs) {
   const std::string source = "georeference";
-  json geo = {{"origin", {{"lat", lat}, {"lon", lon}, {"height", height}}}};
-  return Georeference(parseOrigin(geo, source), Similarity3::identity(), std::move(crs), source);
+  json geo = {{"origin", {{"lat", origin.lat}, {"lon", origin.lon}, {"height", origin.height}}}};
+  try {
+    model_to_enu.validate();
+  } catch (const Error& e) {
+    throw Error(source + ": " + e.what());
+  }
+  return Georeference(parseOrigin(geo, source), model_to_enu, std::move(crs), source);
 }
 
 json Georeference::toJson() const {

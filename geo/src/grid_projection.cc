@@ -51,10 +51,15 @@ struct GridProjection::Impl {
   };
   tbb::enumerable_thread_specific<Local> local;
 
+  std::mutex clone_mutex;  // cloning reads the prototypes' spatial references, whose lazy state is not thread-safe
+
   OGRCoordinateTransformation& transformation(bool to_grid) {
     Local& mine = local.local();
     Transformation& handle = to_grid ? mine.forward : mine.inverse;
-    if (!handle) handle.reset((to_grid ? forward : inverse)->Clone());
+    if (!handle) {
+      const std::lock_guard<std::mutex> lock(clone_mutex);
+      handle.reset((to_grid ? forward : inverse)->Clone());
+    }
     return *handle;
   }
 

@@ -96,7 +96,7 @@ class BuildingAnalyser {
       std::vector<Eigen::Vector3f> kept_normals;
       for (std::size_t k : supportedPoints(positions, options_.isolated_radius_scale * spacing, options_.isolated_neighbours))
         kept.push_back(positions[k]), kept_normals.push_back(normals[k]);
-      // A given outline keeps a sparse roof whole rather than lose it to the outlier test.
+      // Under a given outline, a roof that the outlier test would leave with fewer than 3 points keeps them all.
       if (!given || kept.size() >= 3) positions.swap(kept), normals.swap(kept_normals);
     }
     all_xy.clear();
@@ -140,10 +140,11 @@ class BuildingAnalyser {
         kept.push_back(roof[k]), kept_normals.push_back(roof_normals[k]);
       if (kept.size() >= 3) roof.swap(kept), roof_normals.swap(kept_normals);
     }
-    // The roof percentiles: of the outlier-free roof points, or, under a given outline, of every
-    // building point inside it (3DBAG's b3_h_dak_*: the official building's points as they are).
+    // The roof percentiles: of the outlier-free roof points; under a given outline in a cloud that
+    // came without normals (airborne LiDAR, which sees roofs, rarely walls), of every building point
+    // inside it, as 3DBAG's b3_h_dak_* take the official building's points as they are.
     std::vector<double> roof_z;
-    if (given)
+    if (given && points_.normals.empty())
       for (std::size_t i : indices) roof_z.push_back(points_.positions[i].z());
     else
       for (const Eigen::Vector3d& p : roof) roof_z.push_back(p.z());

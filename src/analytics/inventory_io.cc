@@ -253,6 +253,15 @@ void writeInventory(const std::filesystem::path& path, const BuildingInventory& 
   writeTextFileAtomically(path, inventoryToJson(inventory).dump() + "\n");
 }
 
+bool isCurrentInventory(const std::filesystem::path& path) {
+  try {
+    const json document = readJsonFile(path);
+    return document.value("type", "") == kType && document.value("version", 0) == kVersion;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
 BuildingInventory readInventory(const std::filesystem::path& path) {
   return inventoryFromJson(readJsonFile(path), path.string());
 }

@@ -28,9 +28,6 @@ nlohmann::json describe(const Scene& scene) {
   for (const auto& c : scene.classes().classes()) classes.push_back(c.name);
   const auto& origin = scene.georeference().origin();
   const Crs& crs = scene.georeference().defaultCrs();
-  double error_sum = 0;
-  std::size_t observations = 0;
-  for (const auto& [id, point] : model.points) error_sum += point.error * point.track.size(), observations += point.track.size();
   return {{"scene", scene.root().string()},
           {"cameras", model.cameras.size()},
           {"camera_models", models},
@@ -40,7 +37,7 @@ nlohmann::json describe(const Scene& scene) {
           {"test_images", scene.testViews().size()},
           {"image_sizes", sizes},
           {"sparse_points", model.points.size()},
-          {"sparse_reprojection_error_px", observations ? error_sum / observations : 0.0},
+          {"sparse_reprojection_error_px", meanReprojectionError(model)},
           {"depth_maps", inventory.depth_maps},
           {"semantic_labels", inventory.semantic_labels},
           {"sam_masks", {{"png", inventory.sam_png}, {"json", inventory.sam_json}}},

@@ -77,6 +77,9 @@ std::vector<std::string> exportFormats() {
 std::string exportRun(Run& run, const RunFrame& frame, const ExportRequest& request) {
   const std::string format = lowercase(request.format);
   const Crs crs = frame.georeference.resolveCrs(request.crs);
+  if (crs.projected() && !frame.georeference.scaleKnown())
+    throw Error("the scene was placed without GPS (its scale is unknown): it exports in local ENU model units only, "
+                "not in " + crs.code());
   const auto points = pointWriterFormats();
   if (std::find(points.begin(), points.end(), format) != points.end())
     return exportPointsOfRun(run, frame, format, request.out, crs);

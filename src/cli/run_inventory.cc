@@ -57,7 +57,7 @@ BuildingInventory analyseRun(Run& run, const RunFrame& frame, const BuildingAnal
 BuildingInventory runInventory(Run& run, const RunFrame& frame) {
   const fs::path inventory = run.inventoryPath();
   const fs::path points = labelledPointsPath(run);
-  const bool fresh = fs::exists(inventory) && run.stageDone("analyse") &&
+  const bool fresh = fs::exists(inventory) && run.stageDone("analyse") && isCurrentInventory(inventory) &&
                      (!fs::exists(points) || fs::last_write_time(points) <= fs::last_write_time(inventory));
   return fresh ? readInventory(inventory) : analyseRun(run, frame);
 }

@@ -16,8 +16,8 @@ namespace aerial_lift::cli {
 // footprints replace the points' building ids first (written back, so that every export agrees).
 BuildingInventory analyseRun(Run& run, const RunFrame& frame, const BuildingAnalysisOptions& options = {});
 
-// The inventory written by analyse; analysed now (default options) when there is none or query
-// ran again after it.
+// The inventory written by analyse; analysed now (default options) when there is none, when an older
+// version wrote it, or when query ran again after it.
 BuildingInventory runInventory(Run& run, const RunFrame& frame);
 
 }  // namespace aerial_lift::cli

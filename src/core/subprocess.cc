@@ -33,15 +33,20 @@ CommandOutcome runCommandLines(const std::string& command_line, const std::funct
   FILE* pipe = popen(("(" + command_line + ") 2>&1").c_str(), "r");
   if (!pipe) return {false, "could not be started"};
   std::string line;
-  for (int c = std::fgetc(pipe); c != EOF; c = std::fgetc(pipe)) {
-    if (c == '\n' || c == '\r') {
-      if (!line.empty()) on_line(line);
-      line.clear();
-    } else {
-      line.push_back(static_cast<char>(c));
+  try {
+    for (int c = std::fgetc(pipe); c != EOF; c = std::fgetc(pipe)) {
+      if (c == '\n' || c == '\r') {
+        if (!line.empty()) on_line(line);
+        line.clear();
+      } else {
+        line.push_back(static_cast<char>(c));
+      }
     }
+    if (!line.empty()) on_line(line);
+  } catch (...) {
+    pclose(pipe);  // waits for the command: no child is left behind
+    throw;
   }
-  if (!line.empty()) on_line(line);
   return outcomeOf(pclose(pipe));
 }
 

@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "aerial_lift/core/progress.h"
+#include "aerial_lift/core/quantile.h"
 #include "aerial_lift/field/field_renderer.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/field/trained_fields.h"
@@ -18,13 +19,6 @@ namespace aerial_lift {
 namespace {
 
 constexpr std::size_t kMinSfmTrack = 3;
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
-  const std::size_t k = std::min(values.size() - 1, static_cast<std::size_t>(p * (values.size() - 1)));
-  std::nth_element(values.begin(), values.begin() + k, values.end());
-  return values[k];
-}
 
 // Distances from the SfM points seen from kMinSfmTrack photos or more to the nearest cloud point.
 std::vector<double> sfmDistances(const Scene& scene, const PointChunk& cloud) {
@@ -74,6 +68,8 @@ nlohmann::json densifyRun(const Scene& scene, Run& run, const FieldCloudOptions&
   // Written in the model frame, as COLMAP's fused.ply, so that it reads like any scene cloud.
   PointChunk model = cloud;
   for (Eigen::Vector3d& p : model.positions) p = scene.georeference().enuToModel(p);
+  const Eigen::Matrix3f to_model = scene.georeference().modelToEnuTransform().rotation.transpose().cast<float>();
+  for (Eigen::Vector3f& n : model.normals) n = to_model * n;
   const double scale = scene.metresPerModelUnit();
   std::filesystem::create_directories(fieldDenseCloudPath(run).parent_path());
   PlyLayout layout;
@@ -92,15 +88,15 @@ nlohmann::json densifyRun(const Scene& scene, Run& run, const FieldCloudOptions&
                            {"points", statistics.kept},
                            {"voxel_m", options.fusion.voxel_m},
                            {"sfm_points_checked", distances.size()},
-                           {"sfm_distance_median_m", percentile(distances, 0.5)},
-                           {"sfm_distance_p90_m", percentile(distances, 0.9)},
+                           {"sfm_distance_median_m", quantile(distances, 0.5)},
+                           {"sfm_distance_p90_m", quantile(distances, 0.9)},
                            {"file", fieldDenseCloudPath(run).string()},
                            {"seconds", seconds}};
   run.stage("densify") = record;
   run.save();
   char summary[256];
   std::snprintf(summary, sizeof summary, "%zu points (of %zu consistent) from %zu views; SfM points to the cloud: median %.3f m, p90 %.3f m",
-                statistics.kept, statistics.consistent, views.size(), percentile(distances, 0.5), percentile(distances, 0.9));
+                statistics.kept, statistics.consistent, views.size(), quantile(distances, 0.5), quantile(distances, 0.9));
   Progress::message("densify", summary);
   return record;
 }

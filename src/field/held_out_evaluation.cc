@@ -5,6 +5,7 @@
 #include <random>
 
 #include "aerial_lift/core/progress.h"
+#include "aerial_lift/core/quantile.h"
 #include "aerial_lift/field/appearance_fitting.h"
 #include "aerial_lift/field/field_renderer.h"
 #include "aerial_lift/scene/scene.h"
@@ -20,13 +21,6 @@ constexpr int kStride = 4;
 
 double psnr(double squared_error, std::size_t values) {
   return -10.0 * std::log10(std::max(1e-12, squared_error / std::max<std::size_t>(1, values)));
-}
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
-  const std::size_t k = std::min(values.size() - 1, static_cast<std::size_t>(p * (values.size() - 1)));
-  std::nth_element(values.begin(), values.begin() + k, values.end());
-  return values[k];
 }
 
 Eigen::Vector3f colourAt(const cv::Mat3b& image, int pixel) {
@@ -106,8 +100,8 @@ nlohmann::json evaluateHeldOutViews(const Scene& scene, const TrainedFields& fie
           {"psnr_right_half_mean_code", psnr_right_mean / n},
           {"psnr_right_half_fitted_code", codes ? nlohmann::json(psnr_right_fitted / n) : nlohmann::json(nullptr)},
           {"sfm_depth_points", depth_errors.size()},
-          {"sfm_depth_error_median_m", percentile(depth_errors, 0.5)},
-          {"sfm_depth_error_p90_m", percentile(depth_errors, 0.9)}};
+          {"sfm_depth_error_median_m", quantile(depth_errors, 0.5)},
+          {"sfm_depth_error_p90_m", quantile(depth_errors, 0.9)}};
 }
 
 }  // namespace aerial_lift

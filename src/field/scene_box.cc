@@ -5,6 +5,7 @@
 #include <random>
 
 #include "aerial_lift/core/error.h"
+#include "aerial_lift/core/quantile.h"
 #include "aerial_lift/scene/scene.h"
 
 namespace aerial_lift {
@@ -16,12 +17,6 @@ constexpr double kAboveHighestRoof = 10.0;
 constexpr double kBelowLowestGround = 2.0;
 constexpr std::size_t kSfmMinTrack = 3;
 constexpr double kSfmMaxErrorPx = 2.0;
-
-double percentile(std::vector<double> values, double p) {
-  const std::size_t k = std::min(values.size() - 1, static_cast<std::size_t>(p * (values.size() - 1)));
-  std::nth_element(values.begin(), values.begin() + k, values.end());
-  return values[k];
-}
 
 // Uniform sample of the scene's surface points in ENU: the dense cloud when there is one, else
 // pixels of the MVS depth maps back-projected, else the SfM points.
@@ -90,14 +85,14 @@ SceneBox SceneBox::fromScene(const Scene& scene) {
   SceneBox box;
   for (int a = 0; a < 2; ++a) {
     for (std::size_t i = 0; i < points.size(); ++i) values[i] = points[i][a];
-    const double low = percentile(values, 0.005), high = percentile(values, 0.995);
+    const double low = quantile(values, 0.005), high = quantile(values, 0.995);
     const double margin = kHorizontalMargin * (high - low);
     box.min[a] = low - margin;
     box.max[a] = high + margin;
   }
   for (std::size_t i = 0; i < points.size(); ++i) values[i] = points[i].z();
-  box.min.z() = percentile(values, 0.005) - kBelowLowestGround;
-  box.max.z() = percentile(values, 0.999) + kAboveHighestRoof;
+  box.min.z() = quantile(values, 0.005) - kBelowLowestGround;
+  box.max.z() = quantile(values, 0.999) + kAboveHighestRoof;
   return box;
 }
 

@@ -50,6 +50,7 @@ TrainingPixels::TrainingPixels(const Scene& scene, const std::vector<const View*
   for (const View* v : views) view_rays_.push_back(&cache_.get(*v->camera));
 
   std::vector<std::vector<Pixel>> per_view(views.size());
+  std::vector<int> mvs_views(views.size(), 0);
   Progress progress("load views", views.size(), "views");
   tbb::parallel_for(std::size_t(0), views.size(), [&](std::size_t index) {
     const View& view = *views[index];
@@ -59,6 +60,7 @@ TrainingPixels::TrainingPixels(const Scene& scene, const std::vector<const View*
     std::vector<SparseDepthSample> sparse;
     if (options.depth && options.sparse_depth && depth.empty()) sparse = sparseDepthSamples(scene, view);
     const cv::Mat1f guide = sparse.empty() ? depth : sparseDepthGuide(sparse, view.width(), view.height());
+    if (!depth.empty()) ++mvs_views[index];
     auto& out = per_view[index];
     const int n = view.width() * view.height();
     out.reserve(n / stride + 1 + sparse.size());
@@ -95,6 +97,7 @@ TrainingPixels::TrainingPixels(const Scene& scene, const std::vector<const View*
       if (p.depth_z > 0) depth_pixels_.push_back(static_cast<std::uint32_t>(pixels_.size() + (&p - v.data())));
     pixels_.insert(pixels_.end(), v.begin(), v.end());
   }
+  for (int n : mvs_views) mvs_views_ += static_cast<std::size_t>(n);
   depth_share_ = hasDenseDepth() ? 0.0 : options.depth_share;
 }
 

@@ -118,7 +118,7 @@ Crs crsOfTiles(const std::vector<TileRead>& tiles, const std::string& request) {
     } catch (const Error& e) {
       throw fileError(read.tile.path, e.what());
     }
-    if (crs && own.code() != crs->code())
+    if (crs && (own.horizontal_epsg != crs->horizontal_epsg || own.vertical_epsg != crs->vertical_epsg))
       throw fileError(read.tile.path, "is in " + own.code() + ", the first tile in " + crs->code() +
                                           ": tiles must share one CRS (or give --crs)");
     crs = own;

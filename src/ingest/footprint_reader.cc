@@ -47,9 +47,10 @@ class LayerFrame {
         definition = std::string("EPSG:") + code;
       } else {
         char* wkt = nullptr;
-        srs.exportToWkt(&wkt);
-        definition = wkt ? wkt : "";
+        const bool exported = srs.exportToWkt(&wkt) == OGRERR_NONE && wkt;
+        definition = exported ? wkt : "";
         CPLFree(wkt);
+        if (!exported) throw Error(source + ": its layer CRS cannot be written as WKT by GDAL: " + CPLGetLastErrorMsg());
       }
       try {
         projected_ = std::make_unique<CrsTransform>(georeference, crsFromDefinition(definition));
@@ -187,6 +188,7 @@ FootprintRead readFootprints(const std::string& source, const std::string& id_fi
     bool valid = geometry != nullptr;
     if (valid)
       for (const OGRPolygon* part : polygonsOf(*geometry)) {
+        if (part->IsEmpty() || !part->getExteriorRing()) continue;  // POLYGON EMPTY (OSM extracts have them)
         Polygon polygon;
         polygon.outer = ringOf(*part->getExteriorRing(), frame);
         for (int h = 0; h < part->getNumInteriorRings(); ++h) polygon.holes.push_back(ringOf(*part->getInteriorRing(h), frame));

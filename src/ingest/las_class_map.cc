@@ -25,7 +25,8 @@ LasClassMap LasClassMap::fromTable(const ClassTable& table, const std::string& o
     if (info.id != table.unlabelled() && info.las_code >= 0 && info.las_code < 256)
       map.ids_[info.las_code] = static_cast<std::uint8_t>(info.id);
   if (table.tree() >= 0)
-    for (std::uint8_t code : {kLowVegetation, kMediumVegetation}) map.ids_[code] = static_cast<std::uint8_t>(table.tree());
+    for (std::uint8_t code : {kLowVegetation, kMediumVegetation})
+      if (map.ids_[code] == table.unlabelled()) map.ids_[code] = static_cast<std::uint8_t>(table.tree());
 
   std::istringstream entries(overrides);
   for (std::string entry; std::getline(entries, entry, ',');) {

@@ -1,5 +1,6 @@
 #include "aerial_lift/lift/run_footprints.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "aerial_lift/core/error.h"
@@ -20,6 +21,19 @@ json ringJson(const Ring& ring) {
   json points = json::array();
   for (const Eigen::Vector2d& p : ring.points) points.push_back({p.x(), p.y()});
   return points;
+}
+
+bool isConvex(const Ring& ring) {
+  const std::size_t n = ring.points.size();
+  int sign = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d a = ring.points[(i + 1) % n] - ring.points[i], b = ring.points[(i + 2) % n] - ring.points[(i + 1) % n];
+    const double cross = a.x() * b.y() - a.y() * b.x();
+    if (std::abs(cross) <= 1e-6 * a.norm() * b.norm()) continue;  // straight on (the tiles' edges, cut every 5 m)
+    if (sign == 0) sign = cross > 0 ? 1 : -1;
+    else if ((cross > 0 ? 1 : -1) != sign) return false;
+  }
+  return true;
 }
 
 Ring ringFromJson(const json& value) {
@@ -88,8 +102,18 @@ AppliedFootprints applyFootprints(const FootprintSource& footprints, const Multi
   applied.read = readFootprints(footprints.source, footprints.id_field, frame.georeference,
                                 frame.georeference.origin().height, window);
   std::vector<MultiPolygon> outlines;
+  // A footprint whose vertices all lie in a convex coverage lies wholly in it.
+  const bool convex = coverage.size() == 1 && coverage.front().holes.empty() && isConvex(coverage.front().outer);
+  const auto wholly_inside = [&](const MultiPolygon& outline) {
+    if (!convex) return false;
+    for (const Polygon& part : outline)
+      for (const Eigen::Vector2d& p : part.outer.points)
+        if (!contains(coverage, p)) return false;
+    return true;
+  };
   for (OfficialFootprint& footprint : applied.read.footprints) {
-    MultiPolygon inside = intersection(footprint.outline, coverage);
+    // Exact clipping (CGAL) only for the footprints that reach beyond the coverage's edge.
+    MultiPolygon inside = wholly_inside(footprint.outline) ? footprint.outline : intersection(footprint.outline, coverage);
     if (inside.empty()) {
       ++applied.outside;
       continue;

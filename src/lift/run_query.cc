@@ -36,11 +36,14 @@ QueryStatistics queryRun(const Scene& scene, Run& run, const std::string& points
   auto source = openCloud(scene, source_name);
   QueryStatistics statistics;
   PointChunk labelled = queryPoints(fields, scene.trainViews(), *source, statistics);
-  BuildingCleanupStatistics cleanup = cleanBuildingIds(labelled, fields.building_class, cleanup_options);
+  // Building ids: the official footprints' where the run has them, else the field's, cleaned.
+  BuildingCleanupStatistics cleanup;
   if (const auto footprints = recordedFootprints(run)) {
     const AppliedFootprints applied =
         applyFootprints(*footprints, runCoverage(run), {scene.georeference(), scene.classes()}, labelled);
-    cleanup.buildings = static_cast<int>(applied.given.size());
+    for (std::size_t count : applied.assignment.points_per_footprint) cleanup.buildings += count > 0;
+  } else {
+    cleanup = cleanBuildingIds(labelled, fields.building_class, cleanup_options);
   }
   writeLabelledPoints(labelledPointsPath(run), labelled);
   Progress::message("query", std::to_string(statistics.labelled) + " of " + std::to_string(statistics.points) +

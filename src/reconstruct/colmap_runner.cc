@@ -14,10 +14,11 @@ namespace aerial_lift {
 namespace {
 namespace fs = std::filesystem;
 
-// COLMAP's last words worth showing: its last fatal check or error, else its last line.
+// COLMAP's last words worth showing: its last failed check or glog error/fatal line ("E0512 ...",
+// "F20261217 ..."), else its last line.
 bool isFailureLine(const std::string& line) {
-  return line.find("Check failed") != std::string::npos || line.find("ERROR") != std::string::npos ||
-         line.find("error") != std::string::npos || line.rfind("F2", 0) == 0 || line.rfind("E2", 0) == 0;
+  static const std::regex glog_error("^[EF][0-9]{4}");
+  return line.find("Check failed") != std::string::npos || std::regex_search(line, glog_error);
 }
 
 }  // namespace

@@ -91,6 +91,13 @@ void copyPhotoMetadata(const std::filesystem::path& from, const std::filesystem:
     exif["Exif.Image.Orientation"] = static_cast<std::uint16_t>(1);
     exif["Exif.Photo.PixelXDimension"] = static_cast<std::uint32_t>(width);
     exif["Exif.Photo.PixelYDimension"] = static_cast<std::uint32_t>(height);
+    // The sensor resolution tags describe the original pixels: a focal length prior read from them
+    // would be off by the scale of the copy, so they go (the 35 mm equivalent stays true).
+    for (const char* key : {"Exif.Photo.FocalPlaneXResolution", "Exif.Photo.FocalPlaneYResolution",
+                            "Exif.Photo.FocalPlaneResolutionUnit"}) {
+      const auto found = exif.findKey(Exiv2::ExifKey(key));
+      if (found != exif.end()) exif.erase(found);
+    }
     // The embedded thumbnail shows the photo as it was; drop it rather than keep a wrong one.
     Exiv2::ExifThumb(exif).erase();
     auto target = Exiv2::ImageFactory::open(to.string());

@@ -2,7 +2,9 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -10,6 +12,7 @@
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/json_file.h"
 #include "aerial_lift/core/progress.h"
+#include "aerial_lift/geo/geoid.h"
 #include "aerial_lift/geo/georeference.h"
 #include "aerial_lift/reconstruct/colmap_runner.h"
 #include "aerial_lift/reconstruct/photo_import.h"
@@ -44,7 +47,7 @@ void extractFeatures(const ColmapRunner& colmap, const fs::path& database, const
   for (const SurveyPhoto& photo : photos) bodies[photo.camera].push_back(photo.name);
   int body = 0;
   for (const auto& [camera, names] : bodies) {
-    const fs::path list = colmap.logFolder().parent_path() / ("camera_" + std::to_string(++body) + ".txt");
+    const fs::path list = database.parent_path() / ("camera_" + std::to_string(++body) + ".txt");
     std::ofstream(list) << [&] {
       std::string text;
       for (const std::string& name : names) text += name + "\n";
@@ -119,18 +122,96 @@ Similarity3 uprightPlacement(const SparseModel& model) {
 }
 
 nlohmann::json modelFigures(const SparseModel& model) {
-  double error_sum = 0;
-  std::size_t observations = 0;
-  for (const auto& [id, point] : model.points) {
-    error_sum += point.error * point.track.size();
-    observations += point.track.size();
-  }
+  const std::size_t observations = observationCount(model);
   return {{"registered", model.images.size()},
           {"cameras", model.cameras.size()},
           {"points", model.points.size()},
           {"observations", observations},
-          {"mean_reprojection_error_px", observations ? error_sum / observations : 0.0},
+          {"mean_reprojection_error_px", meanReprojectionError(model)},
           {"mean_track_length", model.points.empty() ? 0.0 : double(observations) / model.points.size()}};
+}
+
+// The photos' GPS positions with ellipsoidal heights: EXIF altitudes are above sea level (EGM96),
+// converted where PROJ has the geoid (the note says which).
+std::vector<GeodeticPoint> ellipsoidalPositions(const std::vector<GeodeticPoint>& positions, std::string& note) {
+  std::vector<GeodeticPoint> converted;
+  double offset = 0;
+  for (const GeodeticPoint& p : positions) {
+    const auto ellipsoidal = seaLevelToEllipsoidal(p);
+    if (!ellipsoidal) {
+      note = "GPS altitudes taken as ellipsoidal heights (PROJ has no EGM96 geoid grid, egm96_15.gtx)";
+      return positions;
+    }
+    offset += ellipsoidal->height - p.height;
+    converted.push_back(*ellipsoidal);
+  }
+  char text[160];
+  std::snprintf(text, sizeof text, "GPS altitudes (above sea level, EGM96) converted to ellipsoidal heights: geoid %+.2f m",
+                positions.empty() ? 0.0 : offset / positions.size());
+  note = text;
+  return converted;
+}
+
+GeodeticPoint meanPosition(const std::vector<GeodeticPoint>& positions) {
+  GeodeticPoint mean;
+  for (const GeodeticPoint& p : positions) mean.lat += p.lat, mean.lon += p.lon, mean.height += p.height;
+  const double n = static_cast<double>(positions.size());
+  return {mean.lat / n, mean.lon / n, mean.height / n};
+}
+
+// The model placed upright at `origin`, its scale and heading unknown: its exports stay in ENU.
+Georeference uprightGeoreference(const SparseModel& model, const GeodeticPoint& origin, const std::string& why) {
+  Georeference georeference = Georeference::fromModelToEnu(origin, uprightPlacement(model), localEnuCrs(origin));
+  georeference.setProvenance({{"method", "upright"}, {"scale_known", false}, {"note", why}});
+  Progress::message("reconstruct", why + ": the model is placed upright at the origin; its scale (model units, not "
+                                         "metres) and heading are unknown, and it exports in local ENU");
+  return georeference;
+}
+
+// The georeference from the GPS of the registered photos, or upright placement where it cannot be.
+Georeference georeferenceModel(const SparseModel& model, const std::vector<SurveyPhoto>& photos,
+                               const ReconstructOptions& options) {
+  std::map<std::string, const SurveyPhoto*> by_name;
+  for (const SurveyPhoto& photo : photos) by_name[photo.name] = &photo;
+  std::vector<Eigen::Vector3d> centres;
+  std::vector<GeodeticPoint> positions, all_positions;
+  for (const SurveyPhoto& photo : photos)
+    if (photo.metadata.gps) all_positions.push_back(*photo.metadata.gps);
+  for (const auto& [id, image] : model.images) {
+    const auto found = by_name.find(image.name);
+    if (found == by_name.end() || !found->second->metadata.gps) continue;
+    centres.push_back(image.center());
+    positions.push_back(*found->second->metadata.gps);
+  }
+  std::string heights;
+  positions = ellipsoidalPositions(positions, heights);
+  const GeodeticPoint origin = options.origin             ? *options.origin
+                               : !positions.empty()       ? meanPosition(positions)
+                                                          : meanPosition(ellipsoidalPositions(all_positions, heights));
+  if (positions.size() < 3)
+    return uprightGeoreference(model, origin, std::to_string(positions.size()) + " registered photos have GPS (3 needed)");
+  const Georeference frame = Georeference::atOrigin(origin.lat, origin.lon, origin.height);
+  std::vector<Eigen::Vector3d> enu;
+  for (const GeodeticPoint& p : positions) enu.push_back(frame.geodeticToEnu(p));
+  GpsAlignment alignment;
+  try {
+    alignment = alignToGps(centres, enu, options.gps);
+  } catch (const Error& e) {
+    return uprightGeoreference(model, origin, std::string("the GPS gives no georeference (") + e.what() + ")");
+  }
+  std::size_t inliers = 0;
+  for (bool inlier : alignment.inlier) inliers += inlier;
+  Georeference georeference = Georeference::fromModelToEnu(origin, alignment.model_to_enu);
+  georeference.setProvenance({{"method", "gps"},
+                              {"photos_with_gps", positions.size()},
+                              {"inliers", inliers},
+                              {"median_residual_m", alignment.median_residual_m},
+                              {"max_residual_m", *std::max_element(alignment.residual_m.begin(), alignment.residual_m.end())},
+                              {"rms_horizontal_m", alignment.rms_horizontal_m},
+                              {"rms_vertical_m", alignment.rms_vertical_m},
+                              {"heights", heights},
+                              {"scale_known", true}});
+  return georeference;
 }
 
 }  // namespace
@@ -153,8 +234,12 @@ nlohmann::json reconstructScene(const fs::path& photos_folder, const fs::path& s
                                        "the model (its scale is then unknown)");
   seconds["import"] = secondsSince(start);
 
-  const ColmapRunner colmap(work.path / "colmap" / "logs");
+  // COLMAP's logs live beside the scene until it is complete, so that a failure leaves them to read.
+  const fs::path logs = scene.string() + ".colmap-logs";
+  fs::remove_all(logs);
+  const ColmapRunner colmap(logs);
   const fs::path database = work.path / "colmap" / "database.db";
+  fs::create_directories(database.parent_path());
   start = Clock::now();
   extractFeatures(colmap, database, work.path / "images", photos, options);
   seconds["features"] = secondsSince(start);
@@ -187,63 +272,13 @@ nlohmann::json reconstructScene(const fs::path& photos_folder, const fs::path& s
   report["models"] = models;
   report["model"] = modelFigures(model);
 
-  // Georeference.
-  std::map<std::string, const SurveyPhoto*> by_name;
-  for (const SurveyPhoto& photo : photos) by_name[photo.name] = &photo;
-  std::vector<Eigen::Vector3d> centres;
-  std::vector<GeodeticPoint> positions;
-  for (const auto& [id, image] : model.images) {
-    const auto found = by_name.find(image.name);
-    if (found == by_name.end() || !found->second->metadata.gps) continue;
-    centres.push_back(image.center());
-    positions.push_back(*found->second->metadata.gps);
-  }
-  GeodeticPoint origin;
-  if (options.origin) {
-    origin = *options.origin;
-  } else {
-    for (const GeodeticPoint& p : positions) origin.lat += p.lat, origin.lon += p.lon, origin.height += p.height;
-    origin.lat /= positions.size(), origin.lon /= positions.size(), origin.height /= positions.size();
-  }
-  nlohmann::json geo = Georeference::atOrigin(origin.lat, origin.lon, origin.height).toJson();
-  if (positions.size() >= 3) {
-    const Georeference frame = Georeference::atOrigin(origin.lat, origin.lon, origin.height);
-    std::vector<Eigen::Vector3d> enu;
-    for (const GeodeticPoint& p : positions) enu.push_back(frame.geodeticToEnu(p));
-    const GpsAlignment alignment = alignToGps(centres, enu, options.gps);
-    std::size_t inliers = 0;
-    for (bool inlier : alignment.inlier) inliers += inlier;
-    double largest = 0;
-    for (double r : alignment.residual_m) largest = std::max(largest, r);
-    const Similarity3& s = alignment.model_to_enu;
-    geo["model_to_enu"] = {{"scale", s.scale},
-                           {"rotation", {{s.rotation(0, 0), s.rotation(0, 1), s.rotation(0, 2)},
-                                         {s.rotation(1, 0), s.rotation(1, 1), s.rotation(1, 2)},
-                                         {s.rotation(2, 0), s.rotation(2, 1), s.rotation(2, 2)}}},
-                           {"translation", {s.translation.x(), s.translation.y(), s.translation.z()}}};
-    geo["provenance"] = {{"method", "gps"},
-                         {"photos_with_gps", positions.size()},
-                         {"inliers", inliers},
-                         {"median_residual_m", alignment.median_residual_m},
-                         {"max_residual_m", largest},
-                         {"rms_horizontal_m", alignment.rms_horizontal_m},
-                         {"rms_vertical_m", alignment.rms_vertical_m},
-                         {"scale_known", true}};
-  } else {
-    const Similarity3 s = uprightPlacement(model);
-    geo["model_to_enu"]["rotation"] = {{s.rotation(0, 0), s.rotation(0, 1), s.rotation(0, 2)},
-                                       {s.rotation(1, 0), s.rotation(1, 1), s.rotation(1, 2)},
-                                       {s.rotation(2, 0), s.rotation(2, 1), s.rotation(2, 2)}};
-    geo["model_to_enu"]["translation"] = {s.translation.x(), s.translation.y(), s.translation.z()};
-    geo["provenance"] = {{"method", "origin"}, {"scale_known", false},
-                         {"note", "no GPS: placed upright at the origin, scale and heading are the model's own"}};
-    Progress::message("reconstruct", "no GPS: the model is placed upright at --origin; its scale (model units, not "
-                                     "metres) and heading are unknown");
-  }
+  const Georeference georeference = georeferenceModel(model, photos, options);
+  const nlohmann::json geo = georeference.toJson();
   writeJsonFile(work.path / "geo.json", geo);
   report["georeference"] = geo["provenance"];
   report["seconds"] = seconds;
   writeJsonFile(work.path / "reconstruction.json", report);
+  fs::rename(logs, work.path / "colmap" / "logs");
   fs::rename(work.path, scene);
   work.keep = true;
   return report;

@@ -64,4 +64,17 @@ bool sameModel(const SparseModel& a, const SparseModel& b, double tolerance,
   return true;
 }
 
+double meanReprojectionError(const SparseModel& model) {
+  double sum = 0;
+  for (const auto& [id, point] : model.points) sum += point.error * static_cast<double>(point.track.size());
+  const std::size_t observations = observationCount(model);
+  return observations ? sum / static_cast<double>(observations) : 0.0;
+}
+
+std::size_t observationCount(const SparseModel& model) {
+  std::size_t observations = 0;
+  for (const auto& [id, point] : model.points) observations += point.track.size();
+  return observations;
+}
+
 }  // namespace aerial_lift

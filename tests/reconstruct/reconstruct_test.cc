@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 
 #include "aerial_lift/core/json_file.h"
@@ -78,6 +79,7 @@ TEST(Reconstruct, PhotosWithoutGpsNeedAnOriginAndHaveNoScale) {
                                      "41.5487,-83.6987,180", "--max-size", "400"});
   ASSERT_EQ(placed.exit_code, 0) << placed.err;
   EXPECT_NE(placed.err.find("scale (model units, not metres)"), std::string::npos) << placed.err;
+  EXPECT_EQ(readJsonFile(dir / "placed" / "geo.json")["crs"], "ENU");
   const auto info = runAerialLift({"info", (dir / "placed").string()});
   ASSERT_EQ(info.exit_code, 0) << info.err;
   EXPECT_NE(info.out.find("unknown: placed without GPS"), std::string::npos) << info.out;
@@ -90,6 +92,26 @@ TEST(Reconstruct, PhotosWithoutGpsNeedAnOriginAndHaveNoScale) {
   const auto bad = runAerialLift({"reconstruct", photos.string(), "--out", (dir / "bad").string(), "--origin", "north"});
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.err.find("expected LAT,LON"), std::string::npos) << bad.err;
+}
+
+TEST(Reconstruct, AFailingColmapIsAOneLineErrorAndLeavesNothing) {
+  testing::TempDir dir;
+  const fs::path photos = subset(dir, false, 3);
+  const auto failed = testing::runCommand("AERIAL_LIFT_COLMAP=false " + testing::shellQuote(std::getenv("AERIAL_LIFT_BIN")) +
+                                          " --quiet reconstruct " + testing::shellQuote(photos.string()) + " --out " +
+                                          testing::shellQuote((dir / "scene").string()));
+  EXPECT_NE(failed.exit_code, 0);
+  EXPECT_EQ(testing::countLines(failed.err), 1) << failed.err;
+  EXPECT_NE(failed.err.find("COLMAP feature_extractor failed (exit code 1)"), std::string::npos) << failed.err;
+  EXPECT_NE(failed.err.find("feature_extractor.log"), std::string::npos) << failed.err;
+  EXPECT_FALSE(fs::exists(dir / "scene"));
+  EXPECT_FALSE(fs::exists(dir / "scene.partial"));
+  EXPECT_TRUE(fs::exists(dir / "scene.colmap-logs" / "feature_extractor.log")) << "the log the message names is kept";
+  const auto missing = testing::runCommand("AERIAL_LIFT_COLMAP=/nonexistent/colmap " +
+                                           testing::shellQuote(std::getenv("AERIAL_LIFT_BIN")) + " --quiet reconstruct " +
+                                           testing::shellQuote(photos.string()) + " --out " +
+                                           testing::shellQuote((dir / "scene").string()));
+  EXPECT_NE(missing.err.find("COLMAP is not installed"), std::string::npos) << missing.err;
 }
 
 }  // namespace

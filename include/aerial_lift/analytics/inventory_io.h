@@ -20,6 +20,8 @@ BuildingInventory inventoryFromJson(const nlohmann::json& json, const std::strin
 
 // Written atomically.
 void writeInventory(const std::filesystem::path& path, const BuildingInventory& inventory);
+// Whether the file is an inventory of the version this build writes (an older one is to be redone).
+bool isCurrentInventory(const std::filesystem::path& path);
 BuildingInventory readInventory(const std::filesystem::path& path);
 
 }  // namespace aerial_lift

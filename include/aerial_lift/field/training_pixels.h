@@ -83,8 +83,8 @@ class TrainingPixels {
   // Fraction of each view's pixels kept (1 = all).
   double keptFraction() const { return kept_fraction_; }
   bool hasDepth() const { return !depth_pixels_.empty(); }
-  // Whether most pixels have depth (MVS) rather than a few (the SfM tracks).
-  bool hasDenseDepth() const { return depth_pixels_.size() * 2 >= pixels_.size(); }
+  // Whether the depth comes from MVS depth maps (dense) rather than only the SfM tracks (sparse).
+  bool hasDenseDepth() const { return mvs_views_ > 0; }
 
   // `count` random pixels (indices into this set); with sparse depth, depth_share of them among the
   // pixels with depth.
@@ -103,6 +103,7 @@ class TrainingPixels {
   std::vector<std::uint32_t> depth_pixels_;  // indices of the pixels with depth
   double kept_fraction_ = 1.0;
   double depth_share_ = 0.0;
+  std::size_t mvs_views_ = 0;  // views with an MVS depth map
 };
 
 }  // namespace aerial_lift

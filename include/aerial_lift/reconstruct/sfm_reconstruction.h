@@ -3,7 +3,8 @@
 // downscaled where asked, one camera per body), COLMAP's feature extraction, matching (exhaustive
 // for small sets, spatial on the GPS priors for large ones) and mapping, the largest model kept, and
 // the georeference from the photos' GPS (gps_alignment.h) — or, without GPS, the model placed upright
-// at a given origin with its scale unknown. Written to SCENE.partial and renamed when complete.
+// at a given origin with its scale unknown. Written to SCENE.partial and renamed when complete;
+// COLMAP's logs go to SCENE/colmap/logs, or stay in SCENE.colmap-logs when a step fails.
 
 #include <cstdint>
 #include <filesystem>

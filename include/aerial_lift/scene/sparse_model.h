@@ -54,6 +54,12 @@ struct SparseModel {
   std::map<std::uint64_t, Point3D> points;
 };
 
+// The mean reprojection error over every observation of every point (COLMAP's model_analyzer
+// figure), pixels; 0 for a model without observations.
+double meanReprojectionError(const SparseModel& model);
+// Observations of all points.
+std::size_t observationCount(const SparseModel& model);
+
 // True when both models hold the same cameras, images, observations and points (values equal
 // within `tolerance`).
 bool sameModel(const SparseModel& a, const SparseModel& b, double tolerance, std::string* difference);

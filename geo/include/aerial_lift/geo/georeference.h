@@ -26,6 +26,9 @@ class Georeference {
   // The ENU frame at this origin is the model frame (identity similarity); `crs`, when given, is the
   // default CRS instead of the origin's UTM zone.
   static Georeference atOrigin(double lat, double lon, double height, std::optional<Crs> crs = std::nullopt);
+  // The model frame mapped to the ENU frame at `origin` by `model_to_enu`; Error for an invalid one.
+  static Georeference fromModelToEnu(const GeodeticPoint& origin, const Similarity3& model_to_enu,
+                                     std::optional<Crs> crs = std::nullopt);
   nlohmann::json toJson() const;
 
   const GeodeticPoint& origin() const { return origin_; }
