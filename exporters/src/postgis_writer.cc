@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <regex>
+#include <set>
 #include <variant>
 
 #include "aerial_lift/core/error.h"
@@ -203,11 +204,16 @@ class TableWriter {
                        ", this export is SRID " + srid_ + ": choose another table");
   }
 
-  // A table written by an older version lacks the attributes added since.
+  // A table written by an older version lacks the attributes added since. ALTER TABLE only for the
+  // missing ones: it locks the table against its readers until the export commits.
   void addNewAttributeColumns() {
+    const Result present = connection_.execute(
+        "SELECT attname FROM pg_attribute WHERE attrelid = to_regclass($1) AND attnum > 0 AND NOT attisdropped", {table_});
+    std::set<std::string> columns;
+    for (int row = 0; row < PQntuples(present.get()); ++row) columns.insert(PQgetvalue(present.get(), row, 0));
     for (const BuildingAttribute& attribute : buildingAttributes())
-      connection_.execute("ALTER TABLE " + table_ + " ADD COLUMN IF NOT EXISTS " + attribute.name + " " +
-                          sqlType(attribute.type));
+      if (!columns.count(attribute.name))
+        connection_.execute("ALTER TABLE " + table_ + " ADD COLUMN " + attribute.name + " " + sqlType(attribute.type));
   }
 
   void create() {

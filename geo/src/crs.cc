@@ -109,11 +109,13 @@ Crs crsFromDefinition(const std::string& definition) {
   OGRSpatialReference srs;
   if (srs.SetFromUserInput(text.c_str(), OGRSpatialReference::SET_FROM_USER_INPUT_LIMITATIONS_get()) != OGRERR_NONE)
     throw Error("unknown CRS " + shown(text) + ": " + CPLGetLastErrorMsg());
+  const std::string described = "CRS " + shown(text) + " (" + (srs.GetName() ? srs.GetName() : "unnamed") + ")";
   if (!srs.IsProjected())
-    throw Error("CRS " + shown(text) + " (" + (srs.GetName() ? srs.GetName() : "unnamed") +
-                ") is not a projected CRS: coordinates must be in metres on a map grid");
+    throw Error(described + " is not a projected CRS: coordinates must be in metres on a map grid");
   if (std::abs(srs.GetLinearUnits() - 1.0) > 1e-12)
-    throw Error("CRS " + shown(text) + " (" + srs.GetName() + ") is not in metres; only metric CRSs are supported");
+    throw Error(described + " is not in metres; only metric CRSs are supported");
+  if (srs.IsCompound() && std::abs(srs.GetTargetLinearUnits("VERT_CS") - 1.0) > 1e-12)
+    throw Error(described + " has heights that are not in metres; only metric heights are supported");
   int epsg = epsgOf(srs, nullptr);
   int horizontal = srs.IsCompound() ? epsgOf(srs, "PROJCS") : epsg;
   int vertical = srs.IsCompound() ? epsgOf(srs, "VERT_CS") : 0;
@@ -132,7 +134,7 @@ Crs crsFromDefinition(const std::string& definition) {
     CPLFree(confidences);
   }
   if (horizontal == 0 || (srs.IsCompound() && vertical == 0))
-    throw Error("CRS " + shown(text) + " (" + srs.GetName() + ") matches no EPSG code; give it as EPSG:n");
+    throw Error(described + " matches no EPSG code; give it as EPSG:n");
   if (vertical == 0 && epsg / 100 == 326 && epsg % 100 >= 1 && epsg % 100 <= 60) return utmCrs(epsg % 100, true);
   if (vertical == 0 && epsg / 100 == 327 && epsg % 100 >= 1 && epsg % 100 <= 60) return utmCrs(epsg % 100, false);
   Crs crs;

@@ -256,7 +256,7 @@ void writeInventory(const std::filesystem::path& path, const BuildingInventory& 
 bool isCurrentInventory(const std::filesystem::path& path) {
   try {
     const json document = readJsonFile(path);
-    return document.value("type", "") == kType && document.value("version", 0) == kVersion;
+    return document.is_object() && document.value("type", json()) == kType && document.value("version", json()) == kVersion;
   } catch (const Error&) {
     return false;
   }

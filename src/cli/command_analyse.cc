@@ -44,9 +44,7 @@ Run ingestPoints(const AnalyseOptions& o) {
     applyFootprints({o.footprints, o.footprint_id}, cloud.coverage, {*cloud.georeference, classes}, cloud.points);
   nlohmann::json files = nlohmann::json::array();
   for (const ClassifiedTile& tile : cloud.tiles)
-    files.push_back({{"path", fs::absolute(tile.path).lexically_normal().string()},
-                     {"points", tile.points},
-                     {"crs", tile.crs.size() > 40 ? "WKT" : tile.crs}});
+    files.push_back({{"path", fs::absolute(tile.path).lexically_normal().string()}, {"points", tile.points}, {"crs", tile.crs}});
   Run run = Run::openOrCreateForPoints(
       o.out, {{"points", files}, {"crs", cloud.crs.code()}, {"class_map", o.class_map}, {"las_codes", lasCodeCounts(cloud)}});
   writeRunFrame(run, {*cloud.georeference, classes});
@@ -66,6 +64,22 @@ Run ingestPoints(const AnalyseOptions& o) {
   return run;
 }
 
+// Forgets the run's footprints and gives its points back the building ids they had without them:
+// from the class alone for a run from point files; a scene run's come from the field (query).
+void forgetFootprints(Run& run, const AnalyseOptions& o) {
+  if (recordedFootprints(run)) {
+    const fs::path labelled = labelledPointsPath(run);
+    if (run.hasScene())
+      throw Error("analyse --no-footprints: the building ids of " + labelled.string() +
+                  " come from the footprints; `aerial_lift query SCENE --run " + run.folder().string() +
+                  " --no-footprints` gives the field's back");
+    PointChunk points = readLabelledPoints(labelled);
+    buildingIdsFromClass(points, openRunFrame(run).classes.building(), o.pieces);
+    writeLabelledPoints(labelled, points);
+  }
+  recordFootprints(run, std::nullopt);
+}
+
 void setupAnalyse(CLI::App& app, const GlobalOptions&) {
   auto o = std::make_shared<AnalyseOptions>();
   CLI::App* command = app.add_subcommand(
@@ -79,7 +93,7 @@ void setupAnalyse(CLI::App& app, const GlobalOptions&) {
                       "LAS codes to classes beyond the defaults (2 ground, 6 building, 3-5 tree), e.g. \"9=ground,17=building\"");
   command->add_option("--footprints", o->footprints,
                       "Official footprints (GPKG, GeoJSON, Shapefile, \"PG:...\"; \"file|layer\" for a layer): one building each");
-  command->add_option("--footprint-id", o->footprint_id, "Field of --footprints whose value every export carries");
+  command->add_option("--footprint-id", o->footprint_id, "Field of --footprints whose value every building export carries");
   command->add_flag("--no-footprints", o->forget_footprints, "Forget the footprints recorded with the run");
   command->add_option("--min-points", o->analysis.min_points, "Buildings traced from their points need this many points");
   command->add_option("--min-footprint-points", o->analysis.min_footprint_points,
@@ -94,10 +108,19 @@ void setupAnalyse(CLI::App& app, const GlobalOptions&) {
     if (!o->points.empty() && o->out.empty()) throw Error("analyse --points: --out RUN is required");
     if (o->footprints.empty() != o->footprint_id.empty())
       throw Error("analyse: --footprints and --footprint-id go together");
+    if (o->forget_footprints && !o->footprints.empty()) throw Error("analyse: --footprints and --no-footprints exclude each other");
+    if (!o->run.empty() && (!o->out.empty() || !o->crs.empty() || !o->class_map.empty()))
+      throw Error("analyse RUN: --out, --crs and --class-map are for --points (the run keeps its own)");
     Run run = o->points.empty() ? Run::open(o->run) : ingestPoints(*o);
-    if (!o->footprints.empty()) recordFootprints(run, FootprintSource{o->footprints, o->footprint_id});
-    else if (o->forget_footprints || !o->points.empty()) recordFootprints(run, std::nullopt);
-    analyseRun(run, openRunFrame(run), o->analysis);
+    const RunFrame frame = openRunFrame(run);
+    if (!o->footprints.empty()) {
+      const FootprintSource footprints{o->footprints, o->footprint_id};
+      if (o->points.empty()) readRunFootprints(footprints, runCoverage(run), frame);  // a bad source is not recorded
+      recordFootprints(run, footprints);
+    } else if (o->forget_footprints || !o->points.empty()) {
+      forgetFootprints(run, *o);
+    }
+    analyseRun(run, frame, o->analysis);
   });
 }
 

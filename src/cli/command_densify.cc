@@ -22,7 +22,8 @@ void setupDensify(CLI::App& app, const GlobalOptions&) {
   command->add_option("scene", o->scene, "Scene folder")->required();
   command->add_option("--run", o->run, "Run folder with a trained geometry stage")->required();
   command->add_option("--voxel", o->cloud.fusion.voxel_m, "Thinning voxel (m)")->check(CLI::PositiveNumber);
-  command->add_option("--min-views", o->cloud.fusion.min_consistent, "Other views that must agree on a point");
+  command->add_option("--min-views", o->cloud.fusion.min_consistent, "Other views that must agree on a point (1 to 8, of the 8 nearest)")
+      ->check(CLI::Range(1, 8));
   command->callback([o] {
     const Scene scene = Scene::open(o->scene, {false});
     Run run = Run::open(o->run);

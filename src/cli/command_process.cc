@@ -5,6 +5,7 @@
 // Resumable (finished stages are kept); what the scene has no data for is skipped and said why, in
 // EXPORT/process.json and on stdout.
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -141,8 +142,12 @@ void runProcess(const ProcessOptions& o) {
   clock.print();
   if (const nlohmann::json* geometry = run.findStage("geometry"); geometry && geometry->contains("held_out")) {
     const nlohmann::json& held_out = geometry->at("held_out");
+    const auto figure = [&](const char* key) {  // null (no figure) once read back from run.json
+      const auto found = held_out.find(key);
+      return found != held_out.end() && found->is_number() ? found->get<double>() : std::nan("");
+    };
     std::printf("\nheld-out photos (%d): PSNR %.2f dB with the mean appearance code; rendered depth vs SfM points: median %.3f m\n",
-                held_out.value("views", 0), held_out.value("psnr_mean_code", 0.0), held_out.value("sfm_depth_error_median_m", 0.0));
+                held_out.value("views", 0), figure("psnr_mean_code"), figure("sfm_depth_error_median_m"));
   }
   std::printf("\nfiles\n");
   for (const std::string& line : written) std::printf("  %s\n", line.c_str());
@@ -162,7 +167,7 @@ void setupProcess(CLI::App& app, const GlobalOptions&) {
   command->add_option("--iters", o->iterations, "Iterations of every training stage (default: each stage's own)");
   command->add_option("--crs", o->crs, "Output CRS (EPSG:n, utm or enu; default: geo.json's crs, else utm)");
   command->add_option("--footprints", o->footprints, "Official footprints (GPKG, GeoJSON, Shapefile, PG:...): one building each");
-  command->add_option("--footprint-id", o->footprint_id, "Field of --footprints carried into every export");
+  command->add_option("--footprint-id", o->footprint_id, "Field of --footprints carried into every building export");
   command->add_option("--seed", o->seed, "Training seed of a new run");
   command->callback([o] {
     if (o->footprints.empty() != o->footprint_id.empty()) throw Error("process: --footprints and --footprint-id go together");

@@ -6,6 +6,7 @@
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/lift/run_footprints.h"
+#include "aerial_lift/lift/run_frame.h"
 #include "aerial_lift/lift/run_query.h"
 #include "aerial_lift/scene/scene.h"
 #include "command.h"
@@ -15,6 +16,7 @@ namespace {
 
 struct QueryOptions {
   std::string scene, run, points, footprints, footprint_id;
+  bool forget_footprints = false;
   BuildingCleanupOptions cleanup;
 };
 
@@ -28,12 +30,19 @@ void setupQuery(CLI::App& app, const GlobalOptions&) {
   command->add_option("--cluster-tolerance", o->cleanup.cluster_tolerance, "Metres between points of one building piece");
   command->add_option("--footprints", o->footprints,
                       "Official footprints (GPKG, GeoJSON, Shapefile, \"PG:...\"): building ids per footprint, recorded for analyse");
-  command->add_option("--footprint-id", o->footprint_id, "Field of --footprints whose value every export carries");
+  command->add_option("--footprint-id", o->footprint_id, "Field of --footprints whose value every building export carries");
+  command->add_flag("--no-footprints", o->forget_footprints, "Forget the run's footprints: building ids from the field");
   command->callback([o] {
     if (o->footprints.empty() != o->footprint_id.empty()) throw Error("query: --footprints and --footprint-id go together");
+    if (o->forget_footprints && !o->footprints.empty()) throw Error("query: --footprints and --no-footprints exclude each other");
     const Scene scene = Scene::open(o->scene, {false});
     Run run = Run::open(o->run);
-    if (!o->footprints.empty()) recordFootprints(run, FootprintSource{o->footprints, o->footprint_id});
+    if (o->forget_footprints) recordFootprints(run, std::nullopt);
+    if (!o->footprints.empty()) {
+      const FootprintSource footprints{o->footprints, o->footprint_id};
+      readRunFootprints(footprints, runCoverage(run), {scene.georeference(), scene.classes()});  // before the field query
+      recordFootprints(run, footprints);
+    }
     queryRun(scene, run, o->points, o->cleanup);
   });
 }

@@ -40,10 +40,12 @@ void setupReconstruct(CLI::App& app, const GlobalOptions& globals) {
   CLI::App* command = app.add_subcommand("reconstruct", "COLMAP structure from motion on survey photos, georeferenced from their GPS");
   command->add_option("images", o->photos, "Folder of photos (JPEG/PNG/TIFF, GPS in EXIF)")->required();
   command->add_option("--out", o->out, "Scene folder to create")->required();
-  command->add_option("--origin", o->origin, "LAT,LON[,H]: where to place a model whose photos have no GPS (scale unknown)");
+  command->add_option("--origin", o->origin, "LAT,LON[,H]: the local ENU origin (default: the photos' mean GPS position); without GPS, where the "
+                      "cameras' centroid is placed (scale unknown)");
   command->add_option("--max-size", o->reconstruction.max_size, "Downscale photos whose longest side exceeds this (pixels)")
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--matcher", o->reconstruction.matcher, "auto (exhaustive up to 200 photos, spatial on GPS above), exhaustive, spatial or sequential")
+  command->add_option("--matcher", o->reconstruction.matcher, "auto (exhaustive up to 200 photos; above, spatial on the GPS where half the photos have it, else "
+                      "sequential), exhaustive, spatial or sequential")
       ->check(CLI::IsMember({"auto", "exhaustive", "spatial", "sequential"}));
   command->add_option("--max-features", o->reconstruction.max_features, "SIFT features per photo (CPU matching time grows with its square)")
       ->check(CLI::PositiveNumber);
@@ -53,7 +55,11 @@ void setupReconstruct(CLI::App& app, const GlobalOptions& globals) {
                       "Fewest registered photos, as a fraction of all, below which the reconstruction fails")
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--gps-inlier", o->reconstruction.gps.inlier_threshold_m,
-                      "Metres within which a camera centre must fit its GPS position to count in the georeference");
+                      "Metres within which a camera centre must fit its GPS position to count in the georeference")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--altitude-offset", o->reconstruction.altitude_offset_m,
+                      "Metres added to every EXIF GPS altitude (photos whose altitude is above the take-off point, as "
+                      "older DJI drones write it: the take-off's height above sea level)");
   command->callback([o, &globals] {
     if (!o->origin.empty()) o->reconstruction.origin = parseOrigin(o->origin);
     o->reconstruction.threads = globals.threads;

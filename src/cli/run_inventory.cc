@@ -1,5 +1,6 @@
 #include "run_inventory.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
@@ -29,6 +30,7 @@ BuildingInventory analyseRun(Run& run, const RunFrame& frame, const BuildingAnal
                             {"crs", applied.read.crs},
                             {"read", applied.read.footprints.size()},
                             {"without_polygon", applied.read.without_polygon},
+                            {"without_id", applied.read.without_id},
                             {"invalid", applied.read.invalid},
                             {"over_the_data", given.size()},
                             {"cut_by_the_edge", applied.clipped},
@@ -43,8 +45,14 @@ BuildingInventory analyseRun(Run& run, const RunFrame& frame, const BuildingAnal
   Progress::message("analyse", std::to_string(inventory.buildings.size()) + " buildings (" +
                                    std::to_string(with_lod22) + " with LoD2.2 roofs) in " +
                                    std::to_string(seconds) + " s");
-  for (const SkippedFootprint& skipped : inventory.skipped)
-    Progress::message("analyse", "footprint " + skipped.footprint_id + " gave no building: " + skipped.reason);
+  if (!inventory.skipped.empty()) {
+    constexpr std::size_t kShown = 5;  // the whole list is in the inventory and the report
+    std::string list;
+    for (std::size_t k = 0; k < std::min(kShown, inventory.skipped.size()); ++k)
+      list += (k ? "; " : "") + inventory.skipped[k].footprint_id + " (" + inventory.skipped[k].reason + ")";
+    if (inventory.skipped.size() > kShown) list += "; and " + std::to_string(inventory.skipped.size() - kShown) + " more";
+    Progress::message("analyse", std::to_string(inventory.skipped.size()) + " footprints gave no building: " + list);
+  }
   record["buildings"] = inventory.buildings.size();
   record["lod22"] = with_lod22;
   record["skipped_footprints"] = inventory.skipped.size();

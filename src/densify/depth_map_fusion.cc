@@ -5,8 +5,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <unordered_map>
+#include <map>
 
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/progress.h"
@@ -15,8 +16,8 @@
 namespace aerial_lift {
 namespace {
 
-// PCL's VoxelGrid counts voxels in 32-bit integers: tiles of this many voxels a side keep the
-// count of a tile's box (with up to as many voxels in height) below 2^31.
+// PCL's VoxelGrid counts voxels in 32-bit integers: cubes of this many voxels a side keep the count
+// of a tile's box below 2^31.
 constexpr double kTileVoxels = 1000.0;
 
 struct FusedPoint {
@@ -37,15 +38,15 @@ std::vector<std::vector<std::size_t>> nearestViews(const std::vector<DepthView>&
   return neighbours;
 }
 
-// One point per voxel of `points`, positions, normals and colours averaged (PCL VoxelGrid), tile by tile.
+// One point per voxel of `points`, positions, normals and colours averaged (PCL VoxelGrid), cube by cube.
 std::vector<FusedPoint> thinned(const std::vector<FusedPoint>& points, double voxel) {
   if (points.empty()) return {};
   const double tile = kTileVoxels * voxel;
-  std::unordered_map<std::uint64_t, std::vector<std::size_t>> tiles;
+  std::map<std::array<std::int64_t, 3>, std::vector<std::size_t>> tiles;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const auto x = static_cast<std::int64_t>(std::floor(points[i].position.x() / tile));
-    const auto y = static_cast<std::int64_t>(std::floor(points[i].position.y() / tile));
-    tiles[(static_cast<std::uint64_t>(x) << 32) ^ static_cast<std::uint32_t>(y)].push_back(i);
+    std::array<std::int64_t, 3> key;
+    for (int a = 0; a < 3; ++a) key[a] = static_cast<std::int64_t>(std::floor(points[i].position[a] / tile));
+    tiles[key].push_back(i);
   }
   std::vector<std::vector<FusedPoint>> per_tile(tiles.size());
   std::vector<const std::vector<std::size_t>*> members;

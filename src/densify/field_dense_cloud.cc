@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "aerial_lift/core/error.h"
 #include "aerial_lift/core/progress.h"
 #include "aerial_lift/core/quantile.h"
 #include "aerial_lift/field/field_renderer.h"
@@ -63,6 +64,10 @@ nlohmann::json densifyRun(const Scene& scene, Run& run, const FieldCloudOptions&
   progress.finish();
   DepthFusionStatistics statistics;
   PointChunk cloud = fuseDepthMaps(views, photos, options.fusion, &statistics);
+  if (cloud.empty())
+    throw Error("densify: no surface point of the field is seen by " + std::to_string(options.fusion.min_consistent) +
+                " other views (of " + std::to_string(statistics.back_projected) + " back-projected): is the geometry (" +
+                run.checkpointPath("geometry").string() + ") trained?");
   const std::vector<double> distances = sfmDistances(scene, cloud);
 
   // Written in the model frame, as COLMAP's fused.ply, so that it reads like any scene cloud.

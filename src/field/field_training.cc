@@ -105,10 +105,7 @@ bool skipDone(const Run& run, const char* stage) {
   return true;
 }
 
-}  // namespace
-
-void trainGeometry(const Scene& scene, Run& run, const TrainOptions& options) {
-  if (skipDone(run, "geometry")) return;
+void trainGeometryStage(const Scene& scene, Run& run, const TrainOptions& options) {
   nlohmann::json& record = run.stage("geometry");
   if (!record.contains("field")) {
     GeometryTrainingConfig defaults;
@@ -140,24 +137,37 @@ void trainGeometry(const Scene& scene, Run& run, const TrainOptions& options) {
                   double(s.samples) / std::max<std::size_t>(1, s.rays));
     return std::string(note);
   });
-  // Quality where there is no ground truth: the held-out photos.
+}
+
+// Quality where there is no ground truth: the held-out photos, into the geometry stage's record.
+void evaluateGeometry(const Scene& scene, Run& run) {
   const nlohmann::json held_out = evaluateHeldOutViews(scene, TrainedFields::load(run));
-  if (!held_out.empty()) {
-    run.stage("geometry")["held_out"] = held_out;
-    run.save();
-    char summary[256];
-    std::snprintf(summary, sizeof summary,
-                  "%d held-out photos: PSNR %.2f dB (mean appearance code); right halves %.2f dB (mean code), %s; "
-                  "rendered depth vs %d SfM points: median %.3f m",
-                  held_out["views"].get<int>(), held_out["psnr_mean_code"].get<double>(),
-                  held_out["psnr_right_half_mean_code"].get<double>(),
-                  held_out["psnr_right_half_fitted_code"].is_null()
-                      ? "no appearance codes"
-                      : (std::to_string(held_out["psnr_right_half_fitted_code"].get<double>()).substr(0, 5) +
-                         " dB (code fitted on the left half)").c_str(),
-                  held_out["sfm_depth_points"].get<int>(), held_out["sfm_depth_error_median_m"].get<double>());
-    Progress::message("train geometry", summary);
+  if (held_out.empty()) return;
+  run.stage("geometry")["held_out"] = held_out;
+  run.save();
+  const nlohmann::json &fitted = held_out["psnr_right_half_fitted_code"], &nearest = held_out["psnr_nearest_code"];
+  char fitted_text[64] = "no appearance codes", nearest_text[64] = "";
+  if (fitted.is_number()) std::snprintf(fitted_text, sizeof fitted_text, "%.2f dB (code fitted on the left half)", fitted.get<double>());
+  if (nearest.is_number()) std::snprintf(nearest_text, sizeof nearest_text, ", %.2f dB (nearest training photo's code)", nearest.get<double>());
+  char summary[320];
+  std::snprintf(summary, sizeof summary,
+                "%d held-out photos: PSNR %.2f dB (mean appearance code)%s; right halves %.2f dB (mean code), %s; "
+                "rendered depth vs %d SfM points: median %.3f m",
+                held_out["views"].get<int>(), held_out["psnr_mean_code"].get<double>(), nearest_text,
+                held_out["psnr_right_half_mean_code"].get<double>(), fitted_text, held_out["sfm_depth_points"].get<int>(),
+                held_out["sfm_depth_error_median_m"].get<double>());
+  Progress::message("train geometry", summary);
+}
+
+}  // namespace
+
+void trainGeometry(const Scene& scene, Run& run, const TrainOptions& options) {
+  if (run.stageDone("geometry") && run.findStage("geometry")->contains("held_out")) {
+    skipDone(run, "geometry");
+    return;
   }
+  if (!run.stageDone("geometry")) trainGeometryStage(scene, run, options);
+  evaluateGeometry(scene, run);  // also after an evaluation that failed on the way
 }
 
 void trainSemantic(const Scene& scene, Run& run, const TrainOptions& options) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <random>
 
 #include "aerial_lift/core/progress.h"
@@ -32,6 +34,22 @@ double squaredError(const Eigen::Vector3f& rendered, const Eigen::Vector3f& trut
   return (rendered.cwiseMax(0.0f).cwiseMin(1.0f) - truth).squaredNorm();
 }
 
+// The appearance code of the training photo nearest to `view` (its camera centre; the same camera
+// body first): the photo taken just before or after it, in the same light.
+Eigen::VectorXf nearestTrainingCode(const Scene& scene, const TrainedFields& fields, const View& view) {
+  std::map<std::string, int> code_of;
+  for (std::size_t k = 0; k < fields.appearance_images.size(); ++k) code_of[fields.appearance_images[k]] = static_cast<int>(k);
+  int best = -1;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const View* train : scene.trainViews()) {
+    const auto found = code_of.find(train->name);
+    if (found == code_of.end()) continue;
+    const double distance = (train->center - view.center).norm() + (train->camera == view.camera ? 0.0 : 1e9);
+    if (distance < best_distance) best_distance = distance, best = found->second;
+  }
+  return fields.radiance->appearanceCode(best);  // -1 (none found): the mean code
+}
+
 }  // namespace
 
 nlohmann::json evaluateHeldOutViews(const Scene& scene, const TrainedFields& fields) {
@@ -41,7 +59,7 @@ nlohmann::json evaluateHeldOutViews(const Scene& scene, const TrainedFields& fie
   const bool codes = fields.radiance->config().appearance_dims > 0;
   CameraRayCache cache;
   std::mt19937_64 random(7);
-  double psnr_all = 0, psnr_right_mean = 0, psnr_right_fitted = 0;
+  double psnr_all = 0, psnr_right_mean = 0, psnr_right_fitted = 0, psnr_nearest = 0;
   std::vector<double> depth_errors;
   Progress progress("held-out views", views.size(), "views");
   for (const View* view : views) {
@@ -67,6 +85,11 @@ nlohmann::json evaluateHeldOutViews(const Scene& scene, const TrainedFields& fie
     psnr_all += psnr(all, 3 * chosen.size());
     psnr_right_mean += psnr(right, 3 * right_pixels);
     if (codes) {
+      RayOutputs nearest;
+      renderer.renderRays(rays, nearest, nearestTrainingCode(scene, fields, *view));
+      double nearest_error = 0;
+      for (std::size_t k = 0; k < chosen.size(); ++k) nearest_error += squaredError(nearest.rgb[k], colourAt(image, chosen[k]));
+      psnr_nearest += psnr(nearest_error, 3 * chosen.size());
       std::shuffle(left.begin(), left.end(), random);
       left.resize(std::min(left.size(), kFitPixels));
       std::vector<Ray> fit_rays;
@@ -99,6 +122,7 @@ nlohmann::json evaluateHeldOutViews(const Scene& scene, const TrainedFields& fie
           {"psnr_mean_code", psnr_all / n},
           {"psnr_right_half_mean_code", psnr_right_mean / n},
           {"psnr_right_half_fitted_code", codes ? nlohmann::json(psnr_right_fitted / n) : nlohmann::json(nullptr)},
+          {"psnr_nearest_code", codes ? nlohmann::json(psnr_nearest / n) : nlohmann::json(nullptr)},
           {"sfm_depth_points", depth_errors.size()},
           {"sfm_depth_error_median_m", quantile(depth_errors, 0.5)},
           {"sfm_depth_error_p90_m", quantile(depth_errors, 0.9)}};

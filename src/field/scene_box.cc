@@ -17,6 +17,11 @@ constexpr double kAboveHighestRoof = 10.0;
 constexpr double kBelowLowestGround = 2.0;
 constexpr std::size_t kSfmMinTrack = 3;
 constexpr double kSfmMaxErrorPx = 2.0;
+// The ground the photos see: rays along each image border that point down at least this steeply
+// (sine of the angle below the horizon), met within this many camera heights above the ground.
+constexpr double kMinDownwardSine = 0.25;
+constexpr double kMaxReachInHeights = 3.0;
+constexpr int kBorderSamplesPerSide = 8;
 
 // Uniform sample of the scene's surface points in ENU: the dense cloud when there is one, else
 // pixels of the MVS depth maps back-projected, else the SfM points.
@@ -60,6 +65,31 @@ std::vector<Eigen::Vector3d> sampleSurfacePoints(const Scene& scene) {
   return reservoir;
 }
 
+// Grows the box horizontally over where the border rays of every photo meet the ground plane
+// `ground_z`: a survey's edge photos see ground beyond its surface points (the SfM points of a CPU
+// reconstruction stop where fewer than three photos overlap), and a field whose box ends there
+// paints that ground onto the box's walls.
+void extendOverGroundSeen(const Scene& scene, double ground_z, SceneBox& box) {
+  for (const View& view : scene.views()) {
+    const double height = view.center.z() - ground_z;
+    if (height <= 0) continue;
+    const double w = view.width(), h = view.height();
+    for (int k = 0; k <= kBorderSamplesPerSide; ++k) {
+      const double f = static_cast<double>(k) / kBorderSamplesPerSide;
+      for (const Eigen::Vector2d& pixel : {Eigen::Vector2d(f * w, 0), Eigen::Vector2d(f * w, h), Eigen::Vector2d(0, f * h),
+                                           Eigen::Vector2d(w, f * h)}) {
+        const Eigen::Vector2d xy = view.camera->pixelToNormalized(pixel);
+        const Eigen::Vector3d direction = (view.rotation.transpose() * Eigen::Vector3d(xy.x(), xy.y(), 1.0)).normalized();
+        if (-direction.z() < kMinDownwardSine) continue;
+        const double reach = height / -direction.z();
+        if (reach > kMaxReachInHeights * height) continue;
+        const Eigen::Vector3d ground = view.center + reach * direction;
+        for (int a = 0; a < 2; ++a) box.min[a] = std::min(box.min[a], ground[a]), box.max[a] = std::max(box.max[a], ground[a]);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 bool SceneBox::clip(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double& t_near,
@@ -91,8 +121,10 @@ SceneBox SceneBox::fromScene(const Scene& scene) {
     box.max[a] = high + margin;
   }
   for (std::size_t i = 0; i < points.size(); ++i) values[i] = points[i].z();
-  box.min.z() = quantile(values, 0.005) - kBelowLowestGround;
+  const double lowest_ground = quantile(values, 0.005);
+  box.min.z() = lowest_ground - kBelowLowestGround;
   box.max.z() = quantile(values, 0.999) + kAboveHighestRoof;
+  extendOverGroundSeen(scene, lowest_ground, box);
   return box;
 }
 

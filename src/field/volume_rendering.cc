@@ -13,16 +13,6 @@ std::size_t liveSampleCount(std::size_t count, const float* sigma, const float* 
   return count;
 }
 
-float renderingWeights(std::size_t count, const float* sigma, const float* delta, float* weights) {
-  float transmittance = 1.0f;
-  for (std::size_t i = 0; i < count; ++i) {
-    const float alpha = 1.0f - std::exp(-sigma[i] * delta[i]);
-    weights[i] = transmittance * alpha;
-    transmittance *= 1.0f - alpha;
-  }
-  return transmittance;
-}
-
 RenderedRay renderRay(std::size_t count, const float* sigma, const float* rgb, const float* t,
                       const float* delta, const Eigen::Vector3f& background, float t_far) {
   RenderedRay out;

@@ -60,7 +60,8 @@ class LayerFrame {
       crs_ = projected_->target().code();
     } else {
       OGRSpatialReference wgs84;
-      wgs84.importFromEPSG(4326);
+      if (wgs84.importFromEPSG(4326) != OGRERR_NONE)
+        throw Error(source + ": GDAL has no EPSG:4326 (is PROJ's proj.db installed? Debian: proj-data)");
       wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
       OGRSpatialReference own(srs);
       own.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
@@ -101,7 +102,7 @@ class LayerFrame {
         } else {
           const GeodeticPoint geodetic = georeference_.enuToGeodetic(point);
           double x = geodetic.lon, y = geodetic.lat;
-          from_wgs84_->Transform(1, &x, &y);
+          if (!from_wgs84_->Transform(1, &x, &y)) throw Error("PROJ cannot convert the data's extent to the layer's CRS");
           point = {x, y, 0.0};
         }
         envelope.Merge(point.x(), point.y());
@@ -144,6 +145,9 @@ OGRLayer* polygonLayer(GDALDataset& dataset, const std::string& name, const std:
 
 FootprintRead readFootprints(const std::string& source, const std::string& id_field, const Georeference& georeference,
                              double height_m, const Eigen::AlignedBox2d& enu_window) {
+  if (source.rfind("PG:", 0) == 0 && source.find("password") != std::string::npos)
+    throw Error("--footprints PG:...: give the password through PGPASSWORD or ~/.pgpass, not in the connection string "
+                "(it would be written into run.json and messages)");
   static std::once_flag registered;
   std::call_once(registered, [] { GDALAllRegister(); });
   QuietGdalErrors quiet;
@@ -168,7 +172,13 @@ FootprintRead readFootprints(const std::string& source, const std::string& id_fi
   FootprintRead read;
   read.layer = layer->GetName();
   read.crs = frame.crs();
-  const OGREnvelope window = frame.envelope(enu_window);
+  if (enu_window.isEmpty()) throw Error(source + ": the data covers no area to read footprints for");
+  OGREnvelope window;
+  try {
+    window = frame.envelope(enu_window);
+  } catch (const Error& e) {
+    throw Error(source + ": " + e.what());
+  }
   layer->SetSpatialFilterRect(window.MinX, window.MinY, window.MaxX, window.MaxY);
   layer->ResetReading();
   for (auto& feature : *layer) {
@@ -184,14 +194,23 @@ FootprintRead readFootprints(const std::string& source, const std::string& id_fi
       geometry = repaired.get();
     }
     OfficialFootprint footprint;
-    footprint.id = feature->GetFieldAsString(field);
+    footprint.id = feature->IsFieldSetAndNotNull(field) ? feature->GetFieldAsString(field) : "";
+    if (footprint.id.empty()) {
+      ++read.without_id;
+      continue;
+    }
     bool valid = geometry != nullptr;
     if (valid)
       for (const OGRPolygon* part : polygonsOf(*geometry)) {
         if (part->IsEmpty() || !part->getExteriorRing()) continue;  // POLYGON EMPTY (OSM extracts have them)
         Polygon polygon;
-        polygon.outer = ringOf(*part->getExteriorRing(), frame);
-        for (int h = 0; h < part->getNumInteriorRings(); ++h) polygon.holes.push_back(ringOf(*part->getInteriorRing(h), frame));
+        try {
+          polygon.outer = ringOf(*part->getExteriorRing(), frame);
+          for (int h = 0; h < part->getNumInteriorRings(); ++h) polygon.holes.push_back(ringOf(*part->getInteriorRing(h), frame));
+        } catch (const Error& e) {
+          throw Error(source + ": feature " + std::to_string(feature->GetFID()) + " (" + id_field + " " + footprint.id +
+                      "): " + e.what());
+        }
         orient(polygon);
         valid = valid && isValid(polygon);
         footprint.outline.push_back(std::move(polygon));

@@ -93,14 +93,18 @@ MultiPolygon runCoverage(const Run& run) {
   return coverage;
 }
 
-AppliedFootprints applyFootprints(const FootprintSource& footprints, const MultiPolygon& coverage, const RunFrame& frame,
-                                  PointChunk& points) {
+FootprintRead readRunFootprints(const FootprintSource& footprints, const MultiPolygon& coverage, const RunFrame& frame) {
   Eigen::AlignedBox2d window;
   for (const Polygon& part : coverage)
     for (const Eigen::Vector2d& p : part.outer.points) window.extend(p);
+  return readFootprints(footprints.source, footprints.id_field, frame.georeference, frame.georeference.origin().height,
+                        window);
+}
+
+AppliedFootprints applyFootprints(const FootprintSource& footprints, const MultiPolygon& coverage, const RunFrame& frame,
+                                  PointChunk& points) {
   AppliedFootprints applied;
-  applied.read = readFootprints(footprints.source, footprints.id_field, frame.georeference,
-                                frame.georeference.origin().height, window);
+  applied.read = readRunFootprints(footprints, coverage, frame);
   std::vector<MultiPolygon> outlines;
   // A footprint whose vertices all lie in a convex coverage lies wholly in it.
   const bool convex = coverage.size() == 1 && coverage.front().holes.empty() && isConvex(coverage.front().outer);

@@ -23,7 +23,11 @@ int GeoTiffKeys::epsg() const {
 
 int GeoTiffKeys::verticalEpsg() const {
   const auto code = shortValue(kVerticalCsType);
-  return code && *code != 0 && *code != 32767 ? *code : 0;
+  if (!code || *code == 0 || *code == 32767) return 0;
+  // GeoTIFF's 5001-5033 are heights above an ellipsoid (5030 WGS 84, which LAStools writes), not
+  // EPSG vertical CRSs: ellipsoidal heights, as a CRS without a vertical part.
+  if (*code >= 5001 && *code <= 5033) return 0;
+  return *code;
 }
 
 GeoTiffKeys parseGeoTiffKeys(const std::vector<std::uint8_t>& directory,

@@ -26,7 +26,9 @@ bool isFailureLine(const std::string& line) {
 ColmapRunner::ColmapRunner(fs::path log_folder) : log_folder_(std::move(log_folder)) {
   const char* chosen = std::getenv("AERIAL_LIFT_COLMAP");
   executable_ = chosen && *chosen ? chosen : "colmap";
-  fs::create_directories(log_folder_);
+  std::error_code error;
+  fs::create_directories(log_folder_, error);
+  if (error) throw fileError(log_folder_, "cannot be created: " + error.message());
 }
 
 void ColmapRunner::run(const std::string& command, const ColmapOptions& options, const std::string& stage,
@@ -36,6 +38,7 @@ void ColmapRunner::run(const std::string& command, const ColmapOptions& options,
   for (const auto& [name, value] : options) line += " --" + name + " " + shellQuote(value);
   const fs::path log_path = log_folder_ / (command + ".log");
   std::ofstream log(log_path, std::ios::app);
+  if (!log) throw fileError(log_path, "cannot be written (COLMAP's log)");
   log << "$ " << line << "\n";
   const std::regex pattern(progress_pattern);
   Progress progress(stage, total, unit);
@@ -56,7 +59,7 @@ void ColmapRunner::run(const std::string& command, const ColmapOptions& options,
   progress.finish();
   if (!outcome.succeeded) {
     if (outcome.status.find("command not found") != std::string::npos)
-      throw Error("COLMAP is not installed (" + executable_ + " not found; Debian: apt-get install colmap)");
+      throw Error("COLMAP is not installed (" + executable_ + " or coreutils' stdbuf not found; Debian: apt-get install colmap)");
     const std::string words = last_failure.empty() ? last : last_failure;
     throw Error("COLMAP " + command + " failed (" + outcome.status + ")" + (words.empty() ? "" : ": " + words) +
                 " (log: " + log_path.string() + ")");

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "aerial_lift/core/error.h"
+#include "aerial_lift/core/quantile.h"
 
 namespace aerial_lift {
 namespace {
@@ -33,12 +34,6 @@ Similarity3 umeyama(const std::vector<Eigen::Vector3d>& from, const std::vector<
   s.rotation = m.block<3, 3>(0, 0) / s.scale;
   s.translation = m.block<3, 1>(0, 3);
   return s;
-}
-
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  return values[values.size() / 2];
 }
 
 }  // namespace
@@ -89,7 +84,7 @@ GpsAlignment alignToGps(const std::vector<Eigen::Vector3d>& model, const std::ve
     alignment.inlier[i] = error.norm() <= options.inlier_threshold_m;
     if (alignment.inlier[i]) horizontal += error.head<2>().squaredNorm(), vertical += error.z() * error.z(), ++count;
   }
-  alignment.median_residual_m = median(alignment.residual_m);
+  alignment.median_residual_m = quantile(alignment.residual_m, 0.5);
   alignment.rms_horizontal_m = std::sqrt(horizontal / std::max<std::size_t>(1, count));
   alignment.rms_vertical_m = std::sqrt(vertical / std::max<std::size_t>(1, count));
   return alignment;

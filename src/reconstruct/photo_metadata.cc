@@ -73,9 +73,7 @@ PhotoMetadata readPhotoMetadata(const std::filesystem::path& path) {
     metadata.make = text(exif, "Exif.Image.Make").value_or("");
     metadata.model = text(exif, "Exif.Image.Model").value_or("");
     metadata.focal_mm = rational(exif, "Exif.Photo.FocalLength").value_or(0.0);
-    const auto focal_35mm = exif.findKey(Exiv2::ExifKey("Exif.Photo.FocalLengthIn35mmFilm"));
-    if (focal_35mm != exif.end()) metadata.focal_35mm = static_cast<double>(focal_35mm->toLong());
-  } catch (const Exiv2::Error& e) {
+  } catch (const std::exception& e) {  // Exiv2::Error, and the standard errors of a corrupt file
     throw fileError(path, std::string("cannot read its metadata: ") + e.what());
   }
   return metadata;
@@ -103,7 +101,7 @@ void copyPhotoMetadata(const std::filesystem::path& from, const std::filesystem:
     auto target = Exiv2::ImageFactory::open(to.string());
     target->setExifData(exif);
     target->writeMetadata();
-  } catch (const Exiv2::Error& e) {
+  } catch (const std::exception& e) {
     throw fileError(to, std::string("cannot write the photo's metadata: ") + e.what());
   }
 }

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 
+#include "aerial_lift/core/atomic_file.h"
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/json_file.h"
 #include "aerial_lift/core/progress.h"
@@ -38,6 +39,12 @@ struct PartialFolder {
     if (!keep) fs::remove_all(path, ec);
   }
 };
+
+// "scene/" and "./scene" name the folder "scene" itself.
+fs::path folderPath(const fs::path& path) {
+  const fs::path normal = path.lexically_normal();
+  return normal.has_filename() ? normal : normal.parent_path();
+}
 
 std::string threads(const ReconstructOptions& options) { return std::to_string(options.threads > 0 ? options.threads : -1); }
 
@@ -92,16 +99,21 @@ std::string matchFeatures(const ColmapRunner& colmap, const fs::path& database, 
   return matcher;
 }
 
-// The model of the mapper's output with the most registered images.
-SparseModel largestModel(const fs::path& sparse, std::size_t* models) {
-  SparseModel best;
-  *models = 0;
+// The model of the mapper's output with the most registered images, and its folder.
+struct MapperModel {
+  SparseModel model;
+  fs::path folder;
+  std::size_t models = 0;  // how many the mapper wrote
+};
+
+MapperModel largestModel(const fs::path& sparse) {
+  MapperModel best;
   if (fs::is_directory(sparse))
     for (const auto& entry : fs::directory_iterator(sparse)) {
       if (!entry.is_directory() || !fs::exists(entry.path() / "images.bin")) continue;
-      ++*models;
+      ++best.models;
       SparseModel model = readSparseModelBinary(entry.path());
-      if (model.images.size() > best.images.size()) best = std::move(model);
+      if (model.images.size() > best.model.images.size()) best.model = std::move(model), best.folder = entry.path();
     }
   return best;
 }
@@ -134,22 +146,18 @@ nlohmann::json modelFigures(const SparseModel& model) {
 // The photos' GPS positions with ellipsoidal heights: EXIF altitudes are above sea level (EGM96),
 // converted where PROJ has the geoid (the note says which).
 std::vector<GeodeticPoint> ellipsoidalPositions(const std::vector<GeodeticPoint>& positions, std::string& note) {
-  std::vector<GeodeticPoint> converted;
-  double offset = 0;
-  for (const GeodeticPoint& p : positions) {
-    const auto ellipsoidal = seaLevelToEllipsoidal(p);
-    if (!ellipsoidal) {
-      note = "GPS altitudes taken as ellipsoidal heights (PROJ has no EGM96 geoid grid, egm96_15.gtx)";
-      return positions;
-    }
-    offset += ellipsoidal->height - p.height;
-    converted.push_back(*ellipsoidal);
+  const auto converted = seaLevelToEllipsoidal(positions);
+  if (!converted) {
+    note = "GPS altitudes taken as ellipsoidal heights (PROJ has no EGM96 geoid grid, egm96_15.gtx)";
+    return positions;
   }
+  double offset = 0;
+  for (std::size_t i = 0; i < positions.size(); ++i) offset += (*converted)[i].height - positions[i].height;
   char text[160];
   std::snprintf(text, sizeof text, "GPS altitudes (above sea level, EGM96) converted to ellipsoidal heights: geoid %+.2f m",
                 positions.empty() ? 0.0 : offset / positions.size());
   note = text;
-  return converted;
+  return *converted;
 }
 
 GeodeticPoint meanPosition(const std::vector<GeodeticPoint>& positions) {
@@ -163,8 +171,9 @@ GeodeticPoint meanPosition(const std::vector<GeodeticPoint>& positions) {
 Georeference uprightGeoreference(const SparseModel& model, const GeodeticPoint& origin, const std::string& why) {
   Georeference georeference = Georeference::fromModelToEnu(origin, uprightPlacement(model), localEnuCrs(origin));
   georeference.setProvenance({{"method", "upright"}, {"scale_known", false}, {"note", why}});
-  Progress::message("reconstruct", why + ": the model is placed upright at the origin; its scale (model units, not "
-                                         "metres) and heading are unknown, and it exports in local ENU");
+  // A warning, not progress: shown under --quiet too.
+  std::fprintf(stderr, "reconstruct: warning: %s: the model is placed upright at the origin; its scale (model units, not "
+                       "metres) and heading are unknown, and it exports in local ENU\n", why.c_str());
   return georeference;
 }
 
@@ -175,13 +184,17 @@ Georeference georeferenceModel(const SparseModel& model, const std::vector<Surve
   for (const SurveyPhoto& photo : photos) by_name[photo.name] = &photo;
   std::vector<Eigen::Vector3d> centres;
   std::vector<GeodeticPoint> positions, all_positions;
+  const auto sea_level = [&](GeodeticPoint gps) {
+    gps.height += options.altitude_offset_m;
+    return gps;
+  };
   for (const SurveyPhoto& photo : photos)
-    if (photo.metadata.gps) all_positions.push_back(*photo.metadata.gps);
+    if (photo.metadata.gps) all_positions.push_back(sea_level(*photo.metadata.gps));
   for (const auto& [id, image] : model.images) {
     const auto found = by_name.find(image.name);
     if (found == by_name.end() || !found->second->metadata.gps) continue;
     centres.push_back(image.center());
-    positions.push_back(*found->second->metadata.gps);
+    positions.push_back(sea_level(*found->second->metadata.gps));
   }
   std::string heights;
   positions = ellipsoidalPositions(positions, heights);
@@ -216,10 +229,10 @@ Georeference georeferenceModel(const SparseModel& model, const std::vector<Surve
 
 }  // namespace
 
-nlohmann::json reconstructScene(const fs::path& photos_folder, const fs::path& scene, const ReconstructOptions& options) {
+nlohmann::json reconstructScene(const fs::path& photos_folder, const fs::path& out, const ReconstructOptions& options) {
+  const fs::path scene = folderPath(out);
   if (fs::exists(scene)) throw fileError(scene, "exists already: choose another --out (or remove it)");
-  PartialFolder work{fs::path(scene.string() + ".partial")};
-  fs::remove_all(work.path);
+  PartialFolder work{temporarySibling(scene)};
   fs::create_directories(work.path);
   nlohmann::json report = {{"photos_folder", fs::absolute(photos_folder).lexically_normal().string()}};
   nlohmann::json seconds = nlohmann::json::object();
@@ -254,22 +267,19 @@ nlohmann::json reconstructScene(const fs::path& photos_folder, const fs::path& s
              "mapping", photos.size(), "photos", "Registering image #\\d+ \\((\\d+)\\)");
   seconds["mapping"] = secondsSince(start);
 
-  std::size_t models = 0;
-  const SparseModel model = largestModel(work.path / "colmap" / "sparse", &models);
-  const std::size_t needed = static_cast<std::size_t>(std::ceil(options.min_registered_fraction * photos.size()));
-  if (model.images.size() < std::max<std::size_t>(needed, 2))
+  const MapperModel mapped = largestModel(work.path / "colmap" / "sparse");
+  const SparseModel& model = mapped.model;
+  const std::size_t needed =
+      std::max<std::size_t>(static_cast<std::size_t>(std::ceil(options.min_registered_fraction * photos.size())), 2);
+  if (model.images.size() < needed)
     throw Error("COLMAP registered only " + std::to_string(model.images.size()) + " of " + std::to_string(photos.size()) +
                 " photos (at least " + std::to_string(needed) + " needed): do the photos overlap enough? (logs: " +
                 colmap.logFolder().string() + ")");
   fs::create_directories(work.path / "sparse");
-  for (const auto& entry : fs::directory_iterator(work.path / "colmap" / "sparse"))
-    if (fs::exists(entry.path() / "images.bin") && readSparseModelBinary(entry.path()).images.size() == model.images.size()) {
-      for (const char* file : {"cameras.bin", "images.bin", "points3D.bin"})
-        fs::copy_file(entry.path() / file, work.path / "sparse" / file, fs::copy_options::overwrite_existing);
-      break;
-    }
+  for (const char* file : {"cameras.bin", "images.bin", "points3D.bin"})
+    fs::copy_file(mapped.folder / file, work.path / "sparse" / file);
   report["photos"] = photos.size();
-  report["models"] = models;
+  report["models"] = mapped.models;
   report["model"] = modelFigures(model);
 
   const Georeference georeference = georeferenceModel(model, photos, options);

@@ -283,6 +283,33 @@ TEST(DelftLidar, TheTileCutInTwoGivesTheSameInventory) {
   EXPECT_NEAR(total(d), total(c), 0.01 * total(c));
 }
 
+TEST(DelftLidar, FootprintsComeAndGoAndABadSourceLeavesTheRunAsItWas) {
+  testing::TempDir dir;
+  const fs::path run = dir / "run";
+  ASSERT_EQ(analyse({"--points", kTile, "--crs", "EPSG:7415", "--out", run.string()}).exit_code, 0);
+  const BuildingInventory traced = readInventory(run / "buildings" / "inventory.json");
+  const auto with = analyse({run.string(), "--footprints", kFootprints, "--footprint-id", "identificatiebagpnd"});
+  ASSERT_EQ(with.exit_code, 0) << with.err;
+  const std::size_t official = readInventory(run / "buildings" / "inventory.json").buildings.size();
+  EXPECT_GT(official, traced.buildings.size());
+  // A source that fails is not recorded: the run keeps its footprints.
+  const auto bad = analyse({run.string(), "--footprints", kFootprints, "--footprint-id", "pand_id"});
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_EQ(readJsonFile(run / "run.json")["footprints"]["id_field"], "identificatiebagpnd");
+  // Forgotten, the points get their ids from the class again: the traced buildings come back.
+  const auto without = analyse({run.string(), "--no-footprints"});
+  ASSERT_EQ(without.exit_code, 0) << without.err;
+  const BuildingInventory again = readInventory(run / "buildings" / "inventory.json");
+  ASSERT_EQ(again.buildings.size(), traced.buildings.size());
+  for (std::size_t k = 0; k < again.buildings.size(); ++k) {
+    EXPECT_EQ(again.buildings[k].n_points, traced.buildings[k].n_points);
+    EXPECT_TRUE(again.buildings[k].footprint_id.empty());
+  }
+  const auto ignored = analyse({run.string(), "--crs", "EPSG:28992"});
+  EXPECT_NE(ignored.exit_code, 0);
+  EXPECT_NE(ignored.err.find("are for --points"), std::string::npos) << ignored.err;
+}
+
 TEST(DelftLidar, AFileWithoutCrsAndNoCrsOptionIsAOneLineError) {
   testing::TempDir dir;
   const auto result = analyse({"--points", kTile, "--out", (dir / "run").string()});

@@ -185,6 +185,17 @@ void expectOfficialFootprintsAndANationalGrid(const Demo& d) {
   EXPECT_NEAR(envelope.MinX, 494000, 3000);  // easting first, whatever the CRS's own axis order
   EXPECT_NEAR(envelope.MinY, 2494000, 3000);
   GDALClose(dataset);
+
+  // The field's building ids come back through query, not analyse.
+  const auto forget = runAerialLift({"--quiet", "analyse", run.string(), "--no-footprints"});
+  EXPECT_NE(forget.exit_code, 0);
+  EXPECT_NE(forget.err.find("--no-footprints` gives the field's back"), std::string::npos) << forget.err;
+  const auto query = runAerialLift({"--quiet", "query", (d.root / "scene").string(), "--run", run.string(), "--no-footprints"});
+  ASSERT_EQ(query.exit_code, 0) << query.err;
+  ASSERT_EQ(runAerialLift({"--quiet", "analyse", run.string()}).exit_code, 0);
+  const BuildingInventory from_field = readInventory(run / "buildings" / "inventory.json");
+  ASSERT_FALSE(from_field.buildings.empty());
+  for (const Building& building : from_field.buildings) EXPECT_TRUE(building.footprint_id.empty());
 }
 
 TEST(Demo, WholeChainOnTheTinyCity) {

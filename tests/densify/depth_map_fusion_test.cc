@@ -17,16 +17,7 @@ namespace aerial_lift {
 namespace {
 namespace fs = std::filesystem;
 
-const fs::path& tinyScene() {
-  static testing::TempDir dir;
-  static const fs::path scene = [] {
-    const fs::path path = dir / "tiny";
-    const auto result = testing::runAerialLift({"--quiet", "synth", "--preset", "tiny", "--seed", "5", "--out", path.string()});
-    EXPECT_EQ(result.exit_code, 0) << result.err;
-    return path;
-  }();
-  return scene;
-}
+const fs::path& tinyScene() { return testing::tinySyntheticScene(5); }
 
 // How far each point lies from the true surface: the smallest |depth - true depth| over the training
 // views it projects into (gt/depth; a view where the point is hidden sees the surface in front of it).

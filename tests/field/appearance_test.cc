@@ -21,11 +21,8 @@ constexpr float kExposure = 0.55f;
 
 // The tiny city with its first training photo at kExposure of its brightness.
 const fs::path& darkenedScene() {
-  static testing::TempDir dir;
   static const fs::path scene = [] {
-    const fs::path path = dir / "tiny";
-    const auto result = testing::runAerialLift({"--quiet", "synth", "--preset", "tiny", "--seed", "6", "--out", path.string()});
-    EXPECT_EQ(result.exit_code, 0) << result.err;
+    const fs::path& path = testing::tinySyntheticScene(6);
     const Scene opened = Scene::open(path, {false});
     const View& first = *opened.trainViews().front();
     cv::Mat3b photo = opened.loadImage(first);

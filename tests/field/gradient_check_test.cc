@@ -163,11 +163,13 @@ TEST(GradientCheck, VolumeRenderingDensitiesAndColours) {
 TEST(VolumeRendering, EarlyTerminationAndWeights) {
   std::vector<float> sigma{0.0f, 100.0f, 1.0f, 1.0f}, delta{1.0f, 1.0f, 1.0f, 1.0f};
   EXPECT_EQ(liveSampleCount(4, sigma.data(), delta.data()), 2u);
-  std::vector<float> weights(4);
-  const float remaining = renderingWeights(4, sigma.data(), delta.data(), weights.data());
-  EXPECT_FLOAT_EQ(weights[0], 0.0f);
-  EXPECT_NEAR(weights[1], 1.0f, 1e-6);
-  EXPECT_NEAR(remaining, 0.0f, 1e-6);
+  // The opaque second sample takes all the weight: the colour is its own, the depth its t.
+  const std::vector<float> rgb{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1}, t{1, 2, 3, 4};
+  const RenderedRay ray = renderRay(4, sigma.data(), rgb.data(), t.data(), delta.data(), Eigen::Vector3f(1, 1, 1), 10.0f);
+  EXPECT_NEAR(ray.rgb.x(), 0.0f, 1e-6);
+  EXPECT_NEAR(ray.rgb.y(), 1.0f, 1e-6);
+  EXPECT_NEAR(ray.depth, 2.0f, 1e-5);
+  EXPECT_NEAR(ray.opacity, 1.0f, 1e-6);
 }
 
 }  // namespace

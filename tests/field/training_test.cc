@@ -23,16 +23,7 @@ namespace fs = std::filesystem;
 using testing::runAerialLift;
 
 // One tiny scene for the whole suite (each test gets its own run folders).
-const fs::path& tinyScene() {
-  static testing::TempDir dir;
-  static const fs::path scene = [] {
-    const fs::path path = dir / "tiny";
-    const auto result = runAerialLift({"--quiet", "synth", "--preset", "tiny", "--seed", "2", "--out", path.string()});
-    EXPECT_EQ(result.exit_code, 0) << result.err;
-    return path;
-  }();
-  return scene;
-}
+const fs::path& tinyScene() { return testing::tinySyntheticScene(2); }
 
 TEST(GeometryTraining, ColourLossDecreases) {
   const Scene scene = Scene::open(tinyScene(), {false});

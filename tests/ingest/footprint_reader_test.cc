@@ -88,6 +88,10 @@ TEST(FootprintReader, ErrorsNameTheSourceAndTheProblem) {
   const std::string field = errorOf(bgt().string(), "bag_pand_id");
   EXPECT_NE(field.find("has no field \"bag_pand_id\" (fields: gml_id, identificatiebagpnd, bag_id"), std::string::npos) << field;
   EXPECT_NE(errorOf(bgt().string() + "|gebouw", "gml_id").find("no layer \"gebouw\""), std::string::npos);
+  // A password in a PG: string would end up in run.json: refused, and not repeated.
+  const std::string password = errorOf("PG:dbname=city user=gis password=s3cret", "id");
+  EXPECT_NE(password.find("PGPASSWORD"), std::string::npos) << password;
+  EXPECT_EQ(password.find("s3cret"), std::string::npos) << password;
 }
 
 }  // namespace

@@ -316,5 +316,13 @@ TEST(LasGeoTiffKeys, DecodesTheDirectoryAndRejectsAShortOne) {
   }
 }
 
+TEST(LasGeoTiffKeys, VerticalKeysOfAnEllipsoidMeanEllipsoidalHeights) {
+  GeoTiffKeys keys;
+  keys.keys = {{GeoTiffKeys::kProjectedCsType, 0, 1, 32631}, {GeoTiffKeys::kVerticalCsType, 0, 1, 5030}};
+  EXPECT_EQ(keys.verticalEpsg(), 0);  // WGS 84 ellipsoid heights, as LAStools writes them
+  keys.keys.back().value = 5709;      // NAP height: an EPSG vertical CRS
+  EXPECT_EQ(keys.verticalEpsg(), 5709);
+}
+
 }  // namespace
 }  // namespace aerial_lift

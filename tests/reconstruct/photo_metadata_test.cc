@@ -25,16 +25,15 @@ std::vector<double> exiftool(const fs::path& photo, const std::string& tags) {
 
 TEST(PhotoMetadata, GpsAndCameraAsExiftoolReadsThem) {
   const PhotoMetadata m = readPhotoMetadata(kPhoto);
-  const std::vector<double> expected = exiftool(kPhoto, "-GPSLatitude -GPSLongitude -GPSAltitude -FocalLength -FocalLengthIn35mmFormat -Orientation");
-  ASSERT_EQ(expected.size(), 6u);
+  const std::vector<double> expected = exiftool(kPhoto, "-GPSLatitude -GPSLongitude -GPSAltitude -FocalLength -Orientation");
+  ASSERT_EQ(expected.size(), 5u);
   ASSERT_TRUE(m.gps.has_value());
   EXPECT_NEAR(m.gps->lat, expected[0], 1e-9);
   EXPECT_NEAR(m.gps->lon, expected[1], 1e-9);  // west: negative
   EXPECT_LT(m.gps->lon, 0.0);
   EXPECT_NEAR(m.gps->height, expected[2], 1e-6);
   EXPECT_NEAR(m.focal_mm, expected[3], 1e-6);
-  EXPECT_NEAR(m.focal_35mm, expected[4], 1e-6);
-  EXPECT_EQ(m.orientation, static_cast<int>(expected[5]));
+  EXPECT_EQ(m.orientation, static_cast<int>(expected[4]));
   EXPECT_EQ(m.make, "DJI");
   EXPECT_EQ(m.model, "FC350");
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <set>
 #include <opencv2/imgcodecs.hpp>
 
 #include "aerial_lift/core/json_file.h"
@@ -21,6 +22,13 @@ const fs::path kPhotos = testing::sharedDir() / "data/real/toledo/images";
 const std::vector<std::string> kSubset = {"DJI_0061.JPG", "DJI_0062.JPG", "DJI_0065.JPG", "DJI_0066.JPG",
                                           "DJI_0072.JPG", "DJI_0073.JPG", "DJI_0074.JPG", "DJI_0075.JPG"};
 
+// The names in a folder (what a command left behind).
+std::set<std::string> entriesOf(const fs::path& folder) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder)) names.insert(entry.path().filename().string());
+  return names;
+}
+
 fs::path subset(const testing::TempDir& dir, bool strip_exif = false, std::size_t count = kSubset.size()) {
   const fs::path photos = dir / "photos";
   fs::create_directories(photos);
@@ -35,11 +43,12 @@ TEST(Reconstruct, RealPhotosBecomeAGeoreferencedScene) {
   testing::TempDir dir;
   const fs::path scene_path = dir / "scene";
   const fs::path photos = subset(dir);
-  const auto result = runAerialLift({"reconstruct", photos.string(), "--out", scene_path.string()});
+  // "scene/" names the folder itself; the altitudes are above the take-off point, 190 m above sea level.
+  const auto result = runAerialLift({"reconstruct", photos.string(), "--out", scene_path.string() + "/", "--altitude-offset", "190"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.err.find("mean reprojection error"), std::string::npos);
   EXPECT_NE(result.err.find("[features (camera 1)]"), std::string::npos) << "progress per COLMAP step";
-  EXPECT_FALSE(fs::exists(dir / "scene.partial"));
+  EXPECT_EQ(entriesOf(dir.path()), (std::set<std::string>{"photos", "scene"}));
 
   const nlohmann::json report = readJsonFile(scene_path / "reconstruction.json");
   EXPECT_GE(report["model"]["registered"].get<int>(), 7);
@@ -57,6 +66,10 @@ TEST(Reconstruct, RealPhotosBecomeAGeoreferencedScene) {
   // The ENU origin sits at the photos' mean GPS position: the camera centres fly at about its height.
   const Scene scene = Scene::open(scene_path);
   EXPECT_NEAR(scene.georeference().origin().lat, 41.5487, 0.001);
+  // EXIF altitude (about 120 m) + 190 m, made ellipsoidal with the EGM96 geoid (-36.05 m here, cs2cs).
+  EXPECT_NEAR(scene.georeference().origin().height, 120.0 + 190.0 - 36.05, 3.0);
+  EXPECT_NE(report["georeference"]["heights"].get<std::string>().find("geoid -36.0"), std::string::npos)
+      << report["georeference"]["heights"];
   for (const View& view : scene.views()) EXPECT_NEAR(view.center.z(), 0.0, 10.0) << view.name;
 
   const auto again = runAerialLift({"reconstruct", photos.string(), "--out", scene_path.string()});
@@ -72,8 +85,7 @@ TEST(Reconstruct, PhotosWithoutGpsNeedAnOriginAndHaveNoScale) {
   EXPECT_EQ(testing::countLines(refused.err), 1) << refused.err;
   EXPECT_NE(refused.err.find("0 of 6 photos have a GPS position"), std::string::npos) << refused.err;
   EXPECT_NE(refused.err.find("--origin"), std::string::npos);
-  EXPECT_FALSE(fs::exists(dir / "no"));
-  EXPECT_FALSE(fs::exists(dir / "no.partial"));
+  EXPECT_EQ(entriesOf(dir.path()), (std::set<std::string>{"photos"}));
 
   const auto placed = runAerialLift({"reconstruct", photos.string(), "--out", (dir / "placed").string(), "--origin",
                                      "41.5487,-83.6987,180", "--max-size", "400"});
@@ -104,8 +116,7 @@ TEST(Reconstruct, AFailingColmapIsAOneLineErrorAndLeavesNothing) {
   EXPECT_EQ(testing::countLines(failed.err), 1) << failed.err;
   EXPECT_NE(failed.err.find("COLMAP feature_extractor failed (exit code 1)"), std::string::npos) << failed.err;
   EXPECT_NE(failed.err.find("feature_extractor.log"), std::string::npos) << failed.err;
-  EXPECT_FALSE(fs::exists(dir / "scene"));
-  EXPECT_FALSE(fs::exists(dir / "scene.partial"));
+  EXPECT_EQ(entriesOf(dir.path()), (std::set<std::string>{"photos", "scene.colmap-logs"}));
   EXPECT_TRUE(fs::exists(dir / "scene.colmap-logs" / "feature_extractor.log")) << "the log the message names is kept";
   const auto missing = testing::runCommand("AERIAL_LIFT_COLMAP=/nonexistent/colmap " +
                                            testing::shellQuote(std::getenv("AERIAL_LIFT_BIN")) + " --quiet reconstruct " +

@@ -14,16 +14,7 @@ namespace aerial_lift {
 namespace {
 namespace fs = std::filesystem;
 
-const fs::path& tinyScene() {
-  static testing::TempDir dir;
-  static const fs::path scene = [] {
-    const fs::path path = dir / "tiny";
-    const auto result = testing::runAerialLift({"--quiet", "synth", "--preset", "tiny", "--seed", "4", "--out", path.string()});
-    EXPECT_EQ(result.exit_code, 0) << result.err;
-    return path;
-  }();
-  return scene;
-}
+const fs::path& tinyScene() { return testing::tinySyntheticScene(4); }
 
 cv::Mat1f trueDepth(const Scene& scene, const View& view) {
   return readColmapDepthMap(scene.root() / "gt" / "depth" / (view.name + ".geometric.bin")) *

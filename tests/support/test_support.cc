@@ -7,6 +7,8 @@
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -76,6 +78,18 @@ int countLines(const std::string& text) {
   for (char c : text) lines += c == '\n';
   if (!text.empty() && text.back() != '\n') ++lines;
   return lines;
+}
+
+const std::filesystem::path& tinySyntheticScene(int seed) {
+  static std::map<int, std::pair<std::unique_ptr<TempDir>, std::filesystem::path>> scenes;
+  auto& [dir, path] = scenes[seed];
+  if (!dir) {
+    dir = std::make_unique<TempDir>();
+    path = *dir / "tiny";
+    const auto result = runAerialLift({"--quiet", "synth", "--preset", "tiny", "--seed", std::to_string(seed), "--out", path.string()});
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+  }
+  return path;
 }
 
 }  // namespace aerial_lift::testing

@@ -34,6 +34,9 @@ CommandResult runCommand(const std::string& command_line);
 CommandResult runAerialLift(const std::vector<std::string>& arguments);
 // Quotes one argument for /bin/sh.
 std::string shellQuote(const std::string& argument);
+// The synthetic city of the tiny preset for this seed, synthesised once per test process (kept until
+// it exits). Tests that change the scene use a seed of their own.
+const std::filesystem::path& tinySyntheticScene(int seed);
 
 // ../shared/ relative to the repository root (tests run from the root).
 std::filesystem::path sharedDir();

@@ -46,7 +46,7 @@ struct BuildingAnalysisOptions {
 };
 
 // An official outline (cadastre, BAG/BGT, OSM) that a building keeps instead of one traced from
-// its points (3DBAG's way): in ENU metres, valid, and the id it carries into every export.
+// its points (3DBAG's way): in ENU metres, valid, and the id it carries into every building export.
 struct GivenFootprint {
   MultiPolygon outline;
   std::string id;

@@ -6,7 +6,8 @@
 
 namespace aerial_lift {
 
-// The value of rank fraction * (n - 1) (nth_element); 0 for an empty sample.
+// The value of rank fraction * (n - 1) (nth_element); NaN for an empty sample (no figure: JSON
+// writes it as null).
 double quantile(std::vector<double> values, double fraction);
 
 }  // namespace aerial_lift

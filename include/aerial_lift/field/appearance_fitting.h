@@ -14,7 +14,9 @@ namespace aerial_lift {
 struct AppearanceFitOptions {
   int iterations = 100;
   float learning_rate = 2e-2f;
-  float min_weight = 1e-2f;  // samples lighter than this are left out of the fit (cost, not accuracy)
+  // Samples lighter than this are left out of the fit, for speed: the fit then sees a little less
+  // light than the renderer draws (its floor is 1e-4), a small bias against the fitted code.
+  float min_weight = 1e-2f;
 };
 
 // `targets`: the photo's colours (0..1) at the rays. Starts from the mean code; the field needs codes.

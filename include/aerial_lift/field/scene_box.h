@@ -1,6 +1,7 @@
 #pragma once
 // The box the fields live in (DESIGN.md §7), in ENU metres: the robust horizontal extent of the
-// dense MVS points (0.5-99.5 percentiles) plus a margin, and the vertical range from the lowest
+// dense MVS points (0.5-99.5 percentiles) plus a margin, grown over the ground the photos' borders
+// see (a survey's edge photos look beyond its points), and the vertical range from the lowest
 // ground to the highest roof plus 10 m. Positions are normalised per axis to [0,1]^3 for the
 // encodings; distances along rays stay in metres (the paper's thresholds are in metres).
 

@@ -14,9 +14,6 @@ constexpr float kTerminationTransmittance = 1e-4f;
 // How many leading samples matter before the ray terminates (transmittance < 1e-4).
 std::size_t liveSampleCount(std::size_t count, const float* sigma, const float* delta);
 
-// Weights w_i of the samples; returns the transmittance left after them.
-float renderingWeights(std::size_t count, const float* sigma, const float* delta, float* weights);
-
 struct RenderedRay {
   Eigen::Vector3f rgb = Eigen::Vector3f::Zero();
   float depth = 0.0f;    // sum w_i t_i + T_end * t_far (the quantity the depth prior supervises)

@@ -25,7 +25,8 @@ namespace aerial_lift {
 struct ClassifiedTile {
   std::filesystem::path path;
   std::uint64_t points = 0;
-  std::string crs;               // the CRS the file records ("EPSG:7415"), empty when it has none
+  std::string crs;               // the CRS the file records: "EPSG:h[+v]" from GeoTIFF keys, or its WKT;
+                                 // empty when it has none
   Eigen::AlignedBox3d bounds;    // of its points, in the input CRS
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 // Official building footprints (cadastre, BAG/BGT, OSM) from anything GDAL/OGR reads — GeoPackage,
 // GeoJSON, Shapefile, a PostGIS table ("PG:dbname=... tables=...") — converted into the ENU frame
-// of a georeference, each with the id that it carries into every export.
+// of a georeference, each with the id that it carries into every building export.
 
 #include <Eigen/Geometry>
 #include <string>
@@ -21,7 +21,9 @@ struct FootprintRead {
   std::vector<OfficialFootprint> footprints;
   std::size_t features = 0;           // features of the layer inside the window
   std::size_t without_polygon = 0;    // of them: no (multi)polygon geometry, left out
-  std::size_t invalid = 0;            // of them: an outline GEOS could not make valid, left out
+  std::size_t without_id = 0;         // of them: no value in the id field, left out
+  std::size_t invalid = 0;            // of them: an outline that is not valid after MakeValid and the
+                                      // conversion to ENU, or has no part, left out
   std::string layer;                  // the layer read
   std::string crs;                    // its CRS as found ("EPSG:28992")
 };
@@ -30,8 +32,10 @@ struct FootprintRead {
 // features whose envelope meets `enu_window` (an OGR spatial filter, so national files stay
 // cheap). Outlines in a projected CRS go to ENU through CrsTransform (as the points do), geographic
 // ones through WGS 84; `height_m` is the ellipsoidal height they are placed at. An invalid outline
-// is repaired (OGR MakeValid) or left out and counted. Errors, one line naming the source: cannot
-// open, no polygon layer, no field `id_field` (the fields are listed), no CRS.
+// is repaired (OGR MakeValid) or left out and counted, as is a feature without an id. Errors, one
+// line naming the source: cannot open, no polygon layer, no field `id_field` (the fields are
+// listed), no CRS, a vertex PROJ cannot convert, an empty window; a PG: source with its password
+// in the string (PGPASSWORD or ~/.pgpass keep it out of run.json).
 FootprintRead readFootprints(const std::string& source, const std::string& id_field, const Georeference& georeference,
                              double height_m, const Eigen::AlignedBox2d& enu_window);
 

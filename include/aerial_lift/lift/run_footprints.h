@@ -20,7 +20,7 @@ struct RunFrame;
 
 struct FootprintSource {
   std::string source;    // anything OGR opens (see readFootprints)
-  std::string id_field;  // the field whose value every export carries
+  std::string id_field;  // the field whose value every building export carries (footprint_id)
 };
 
 // Records (or, with nullopt, forgets) the run's footprints; saves run.json.
@@ -40,8 +40,12 @@ struct AppliedFootprints {
   std::size_t outside = 0;          // footprints meeting the window but not the coverage: left out
 };
 
-// Reads the footprints, clips them to `coverage` (ENU; runCoverage()) and replaces the building ids
-// of `points` (which must carry classes) by theirs. Errors as readFootprints.
+// The footprints of the source over `coverage`'s extent (ENU; runCoverage()): what applyFootprints
+// starts from, and a check of a source before it is recorded. Errors as readFootprints.
+FootprintRead readRunFootprints(const FootprintSource& footprints, const MultiPolygon& coverage, const RunFrame& frame);
+
+// Reads the footprints, clips them to `coverage` and replaces the building ids of `points` (which
+// must carry classes) by theirs. Errors as readFootprints.
 AppliedFootprints applyFootprints(const FootprintSource& footprints, const MultiPolygon& coverage, const RunFrame& frame,
                                   PointChunk& points);
 

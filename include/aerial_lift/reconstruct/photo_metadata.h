@@ -16,7 +16,6 @@ struct PhotoMetadata {
   int orientation = 1;               // EXIF Orientation 1..8 (1: as stored)
   std::string make, model;           // camera body, e.g. "DJI" "FC300X"
   double focal_mm = 0.0;             // 0 when absent
-  double focal_35mm = 0.0;           // FocalLengthIn35mmFilm, 0 when absent
 };
 
 // Error "path: problem" when Exiv2 cannot read the file; a photo without EXIF gives the defaults.

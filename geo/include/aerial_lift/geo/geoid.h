@@ -4,13 +4,14 @@
 // egm96_15.gtx comes with Debian's proj-data).
 
 #include <optional>
+#include <vector>
 
 #include "aerial_lift/geo/geodetic_point.h"
 
 namespace aerial_lift {
 
-// The position with its height taken as EGM96 (sea level) and returned ellipsoidal; nullopt when
-// PROJ has no geoid grid to convert it with.
-std::optional<GeodeticPoint> seaLevelToEllipsoidal(const GeodeticPoint& sea_level);
+// The positions with their heights taken as EGM96 (sea level) and returned ellipsoidal; nullopt when
+// PROJ has no geoid grid to convert them with.
+std::optional<std::vector<GeodeticPoint>> seaLevelToEllipsoidal(const std::vector<GeodeticPoint>& sea_level);
 
 }  // namespace aerial_lift
