@@ -146,8 +146,11 @@ void runProcess(const ProcessOptions& o) {
       const auto found = held_out.find(key);
       return found != held_out.end() && found->is_number() ? found->get<double>() : std::nan("");
     };
-    std::printf("\nheld-out photos (%d): PSNR %.2f dB with the mean appearance code; rendered depth vs SfM points: median %.3f m\n",
-                held_out.value("views", 0), figure("psnr_mean_code"), figure("sfm_depth_error_median_m"));
+    char nearest[96] = "";
+    if (std::isfinite(figure("psnr_nearest_code")))
+      std::snprintf(nearest, sizeof nearest, "%.2f dB with the nearest training photo's appearance code, ", figure("psnr_nearest_code"));
+    std::printf("\nheld-out photos (%d): PSNR %s%.2f dB with the mean code; rendered depth vs SfM points: median %.3f m\n",
+                held_out.value("views", 0), nearest, figure("psnr_mean_code"), figure("sfm_depth_error_median_m"));
   }
   std::printf("\nfiles\n");
   for (const std::string& line : written) std::printf("  %s\n", line.c_str());
