@@ -9,6 +9,7 @@
 #include "aerial_lift/field/geometry_trainer.h"
 #include "aerial_lift/scene/scene.h"
 
+#include "aerial_lift/bench/train_phases.h"
 #include "peak_memory.h"
 
 namespace aerial_lift {
@@ -93,6 +94,8 @@ nlohmann::json runTrainBenchmark(const TrainBenchmarkOptions& options) {
     }
   }
   const int iterations = trainer.iteration();
+  progress.finish();
+  const nlohmann::json phases = timeGeometryPhases(pixels, box, *fields.radiance, *fields.occupancy, config, 5);
   return {{"scene", options.scene.string()},
           {"train_views", scene.trainViews().size()},
           {"test_pixels", test.rays.size()},
@@ -112,6 +115,7 @@ nlohmann::json runTrainBenchmark(const TrainBenchmarkOptions& options) {
           {"target_psnr", options.target_psnr},
           {"seconds_to_target_psnr", time_to_target},
           {"final_test_psnr", curve.empty() ? 0.0 : curve.back()["test_psnr"].get<double>()},
+          {"phases", phases},
           {"curve", curve}};
 }
 

@@ -22,6 +22,14 @@ void printTrainBenchmark(const nlohmann::json& r) {
   std::printf("  time split              march %.1f s, forward %.1f s, backward %.1f s, optimiser %.1f s\n",
               r["seconds_march"].get<double>(), r["seconds_forward"].get<double>(), r["seconds_backward"].get<double>(),
               r["seconds_optimiser"].get<double>());
+  const nlohmann::json& phases = r["phases"];
+  std::printf("  one batch by phase      %llu samples: %.0f samples/s; ms: sampling %.1f, encoding forward %.1f, MLPs forward %.1f,\n"
+              "                          compositing %.1f, MLPs backward %.1f, encoding backward %.1f, Adam %.1f\n",
+              phases["samples"].get<unsigned long long>(), phases["samples_per_second"].get<double>(),
+              1e3 * phases["seconds"]["sampling"].get<double>(), 1e3 * phases["seconds"]["encoding_forward"].get<double>(),
+              1e3 * phases["seconds"]["mlp_forward"].get<double>(), 1e3 * phases["seconds"]["compositing"].get<double>(),
+              1e3 * phases["seconds"]["mlp_backward"].get<double>(), 1e3 * phases["seconds"]["encoding_backward"].get<double>(),
+              1e3 * phases["seconds"]["adam"].get<double>());
   std::printf("  peak RSS                %.0f MB\n", r["peak_rss_mb"].get<double>());
   const double to_target = r["seconds_to_target_psnr"].get<double>();
   if (to_target >= 0)
@@ -78,11 +86,12 @@ void setupBench(CLI::App& app, const GlobalOptions&) {
   bench->require_subcommand(1);
   auto train = std::make_shared<TrainBenchmarkOptions>();
   auto json = std::make_shared<bool>(false);
-  CLI::App* command = bench->add_subcommand("train", "Radiance-field training speed and time to 25 dB");
+  CLI::App* command = bench->add_subcommand("train", "Radiance-field training speed, its split by phase and time to a test PSNR");
   command->add_option("--scene", train->scene, "Scene folder (e.g. aerial_lift synth --preset small)")->required();
   command->add_option("--iters", train->iterations, "Iterations at most");
   command->add_option("--seconds", train->seconds, "Training seconds at most");
   command->add_option("--eval-every", train->evaluate_every, "Iterations between test-PSNR measurements");
+  command->add_option("--target-psnr", train->target_psnr, "Test PSNR (dB) whose training time is reported");
   command->add_flag("!--no-depth-prior", train->depth_prior, "Without the MVS depth prior");
   command->add_flag("--json", *json, "Print JSON");
   command->callback([train, json] {

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <Eigen/Core>
 #include <cmath>
 
 namespace aerial_lift {
@@ -9,33 +10,45 @@ namespace aerial_lift {
 Adam::Adam(const AdamConfig& config, std::size_t parameter_count)
     : config_(config), m_(parameter_count, 0.0f), v_(parameter_count, 0.0f) {}
 
-inline void Adam::update(float* parameter, float gradient, std::size_t k, float step_size) {
-  m_[k] = config_.beta1 * m_[k] + (1 - config_.beta1) * gradient;
-  v_[k] = config_.beta2 * v_[k] + (1 - config_.beta2) * gradient * gradient;
-  *parameter -= step_size * m_[k] / (std::sqrt(v_[k] / bias2_) + config_.epsilon);
+// Parameters [first, first + count) with their gradients: vectorised (Eigen arrays) for long
+// runs (the MLPs, the dense levels), one by one for the short runs of the hashed levels.
+void Adam::update(float* parameters, const float* gradient, std::size_t first, std::size_t count, float step_size) {
+  constexpr std::size_t kShortRun = 16;
+  if (count < kShortRun) {
+    for (std::size_t k = first; k < first + count; ++k) {
+      const float g = gradient[k - first];
+      m_[k] = config_.beta1 * m_[k] + (1 - config_.beta1) * g;
+      v_[k] = config_.beta2 * v_[k] + (1 - config_.beta2) * g * g;
+      parameters[k] -= step_size * m_[k] / (std::sqrt(v_[k] / bias2_) + config_.epsilon);
+    }
+    return;
+  }
+  using Array = Eigen::Map<Eigen::ArrayXf>;
+  const auto n = static_cast<Eigen::Index>(count);
+  Array p(parameters + first, n), m(m_.data() + first, n), v(v_.data() + first, n);
+  const Eigen::Map<const Eigen::ArrayXf> g(gradient, n);
+  m = config_.beta1 * m + (1 - config_.beta1) * g;
+  v = config_.beta2 * v + (1 - config_.beta2) * g.square();
+  p -= step_size * m / ((v / bias2_).sqrt() + config_.epsilon);
+}
+
+float Adam::beginStep(float learning_rate) {
+  ++steps_;
+  const float bias1 = 1 - std::pow(config_.beta1, float(steps_));
+  bias2_ = 1 - std::pow(config_.beta2, float(steps_));
+  return learning_rate / bias1;
 }
 
 void Adam::step(std::vector<float>& parameters, const std::vector<float>& gradient, float learning_rate) {
-  ++steps_;
-  const float bias1 = 1 - std::pow(config_.beta1, float(steps_));
-  bias2_ = 1 - std::pow(config_.beta2, float(steps_));
-  const float step_size = learning_rate / bias1;
-  for (std::size_t k = 0; k < parameters.size(); ++k) update(&parameters[k], gradient[k], k, step_size);
+  update(parameters.data(), gradient.data(), 0, parameters.size(), beginStep(learning_rate));
 }
 
-void Adam::step(std::vector<float>& parameters, const SparseGridGradient& gradient, float learning_rate) {
-  ++steps_;
-  const float bias1 = 1 - std::pow(config_.beta1, float(steps_));
-  bias2_ = 1 - std::pow(config_.beta2, float(steps_));
-  const float step_size = learning_rate / bias1;
+void Adam::step(std::vector<float>& parameters, SparseGridGradient& gradient, float learning_rate) {
+  const float step_size = beginStep(learning_rate);
   const int features = gradient.features();
-  const auto& values = gradient.values();
   tbb::parallel_for(0, gradient.levels(), [&](int level) {
-    gradient.forEachTouched(level, [&](std::uint32_t entry) {
-      for (int f = 0; f < features; ++f) {
-        const std::size_t k = std::size_t(entry) * features + f;
-        update(&parameters[k], values[k], k, step_size);
-      }
+    gradient.consumeTouched(level, [&](std::uint32_t first, std::uint32_t count, const float* values) {
+      update(parameters.data(), values, std::size_t(first) * features, std::size_t(count) * features, step_size);
     });
   });
 }

@@ -28,6 +28,8 @@ namespace aerial_lift {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr int kFewestGeometryIterations = 600;
+constexpr int kFewestLabelIterations = 200;
 
 // Applies a stage's JSON overrides on top of its defaults.
 nlohmann::json merged(nlohmann::json defaults, const nlohmann::json& overrides) {
@@ -37,6 +39,20 @@ nlohmann::json merged(nlohmann::json defaults, const nlohmann::json& overrides) 
 
 nlohmann::json stageOverrides(const TrainOptions& options, const char* stage) {
   return options.config.contains(stage) ? options.config.at(stage) : nlohmann::json::object();
+}
+
+// A stage's iteration count for this scene: --iters when given, else scaledIterations.
+int stageIterations(const Scene& scene, const TrainOptions& options, const char* stage, int configured, int fewest) {
+  if (options.iterations > 0) return options.iterations;
+  double pixels = 0;
+  for (const View* view : scene.trainViews()) pixels += double(view->width()) * view->height();
+  const int iterations = scaledIterations(pixels, configured, fewest);
+  if (iterations < configured)
+    Progress::message(std::string("train ") + stage,
+                      std::to_string(iterations) + " iterations for " + std::to_string(std::lround(pixels / 1000)) +
+                          " k training pixels (" + std::to_string(configured) + " for " +
+                          std::to_string(std::lround(kReferenceTrainingPixels / 1000)) + " k)");
+  return iterations;
 }
 
 // The loop every stage runs: steps until the iteration count or the time budget, with progress,
@@ -110,7 +126,7 @@ void trainGeometryStage(const Scene& scene, Run& run, const TrainOptions& option
   if (!record.contains("field")) {
     GeometryTrainingConfig defaults;
     defaults.depth_prior = options.depth_prior;
-    if (options.iterations > 0) defaults.iterations = options.iterations;
+    defaults.iterations = stageIterations(scene, options, "geometry", defaults.iterations, kFewestGeometryIterations);
     const nlohmann::json overrides = stageOverrides(options, "geometry");
     RadianceFieldConfig field;
     field.appearance_images = static_cast<int>(scene.trainViews().size());
@@ -161,6 +177,11 @@ void evaluateGeometry(const Scene& scene, Run& run) {
 
 }  // namespace
 
+int scaledIterations(double training_pixels, int configured, int fewest) {
+  const int scaled = static_cast<int>(std::lround(configured * training_pixels / kReferenceTrainingPixels));
+  return std::clamp(scaled, std::min(fewest, configured), configured);
+}
+
 void trainGeometry(const Scene& scene, Run& run, const TrainOptions& options) {
   if (run.stageDone("geometry") && run.findStage("geometry")->contains("held_out")) {
     skipDone(run, "geometry");
@@ -178,7 +199,7 @@ void trainSemantic(const Scene& scene, Run& run, const TrainOptions& options) {
     LabelFieldConfig field;
     field.outputs = scene.classes().count();
     LabelTrainingConfig defaults;
-    if (options.iterations > 0) defaults.iterations = options.iterations;
+    defaults.iterations = stageIterations(scene, options, "semantic", defaults.iterations, kFewestLabelIterations);
     const nlohmann::json overrides = stageOverrides(options, "semantic");
     record["field"] = merged(field.toJson(), overrides.value("field", nlohmann::json::object()));
     record["training"] = merged(defaults.toJson(), overrides.value("training", nlohmann::json::object()));
@@ -268,7 +289,7 @@ void trainInstance(const Scene& scene, Run& run, const TrainOptions& options) {
   if (!record.contains("field")) {
     InstanceTrainingConfig defaults;
     defaults.method = options.instance_method;
-    if (options.iterations > 0) defaults.iterations = options.iterations;
+    defaults.iterations = stageIterations(scene, options, "instance", defaults.iterations, kFewestLabelIterations);
     LabelFieldConfig field;
     field.outputs = defaults.method == InstanceMethod::Contrastive ? 8 : 128;  // embedding dims : slots
     const nlohmann::json overrides = stageOverrides(options, "instance");

@@ -1,5 +1,6 @@
 #include "aerial_lift/field/geometry_trainer.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
 
@@ -22,6 +23,13 @@ void gatherColumns(const Eigen::MatrixXf& from, const std::vector<std::uint32_t>
     const std::size_t end = std::min(columns.size(), begin + 4096);
     for (std::size_t k = begin; k < end; ++k) to.col(static_cast<Eigen::Index>(k)) = from.col(columns[k]);
   });
+}
+
+// body(begin, count) over blocks of columns, on all threads.
+template <typename Body>
+void forEachColumnBlock(Eigen::Index columns, const Body& body) {
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, columns, 4096),
+                    [&](const auto& range) { body(range.begin(), range.size()); });
 }
 
 template <typename T>
@@ -249,10 +257,14 @@ StepStatistics GeometryTrainer::step() {
 
   // Back through the sigmoid, the colour network, the density activation, the density network
   // and the grid.
-  const Eigen::MatrixXf d_logits = (d_rgb.array() * rgb.array() * (1.0f - rgb.array())).matrix();
-  Eigen::MatrixXf d_colour_input, d_encoded;
+  const auto live_columns = static_cast<Eigen::Index>(live_count);
+  const int geometry_features = field_.config().geometry_features;
+  Eigen::MatrixXf d_logits(3, live_columns), d_colour_input, d_encoded, d_features(geometry_features, live_columns);
+  forEachColumnBlock(live_columns, [&](Eigen::Index begin, Eigen::Index count) {
+    const auto y = rgb.middleCols(begin, count).array();
+    d_logits.middleCols(begin, count) = (d_rgb.middleCols(begin, count).array() * y * (1.0f - y)).matrix();
+  });
   field_.colourNetwork().backward(colour_input, colour_cache, d_logits, colour_gradient_, &d_colour_input);
-  Eigen::MatrixXf d_features = d_colour_input.topRows(field_.config().geometry_features);
   if (appearance_dims > 0)
     for (std::size_t r = 0; r < ray_count; ++r) {
       if (static_cast<int>(pixels_[chosen[r]].view) >= field_.config().appearance_images) continue;
@@ -260,8 +272,12 @@ StepStatistics GeometryTrainer::step() {
       for (std::uint32_t k = live_begin[r]; k < live_begin[r + 1]; ++k)
         for (int j = 0; j < appearance_dims; ++j) code_gradient[j] += d_colour_input(field_.appearanceInputRow() + j, k);
     }
+  // The geometry features' rows of the colour input's gradient, plus the density's through
   // trunc_exp: d(sigma)/d(raw) = sigma (the clamped exponential), as instant-ngp.
-  for (std::size_t k = 0; k < live_count; ++k) d_features(0, static_cast<Eigen::Index>(k)) += d_sigma[k] * sigma[k];
+  forEachColumnBlock(live_columns, [&](Eigen::Index begin, Eigen::Index count) {
+    d_features.middleCols(begin, count) = d_colour_input.block(0, begin, geometry_features, count);
+    for (Eigen::Index k = begin; k < begin + count; ++k) d_features(0, k) += d_sigma[k] * sigma[k];
+  });
   field_.densityNetwork().backward(encoded, density_cache, d_features, density_gradient_, &d_encoded);
   field_.grid().backward(positions.data(), live_count, d_encoded.data(), grid_gradient_);
   for (int k = 0; k < 3; ++k) background_gradient_[k] = total.d_background[k];
@@ -277,7 +293,6 @@ StepStatistics GeometryTrainer::step() {
     appearance_adam_.step(field_.appearanceCodes(), appearance_gradient_, lr);
     std::fill(appearance_gradient_.begin(), appearance_gradient_.end(), 0.0f);
   }
-  grid_gradient_.clear();
   std::fill(density_gradient_.begin(), density_gradient_.end(), 0.0f);
   std::fill(colour_gradient_.begin(), colour_gradient_.end(), 0.0f);
   ++iteration_;

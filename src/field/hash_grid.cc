@@ -33,16 +33,6 @@ std::size_t SparseGridGradient::touchedCount() const {
   return count;
 }
 
-void SparseGridGradient::clear() {
-  tbb::parallel_for(0, levels(), [&](int level) {
-    forEachTouched(level, [&](std::uint32_t entry) {
-      float* v = values_.data() + std::size_t(entry) * features_;
-      for (int f = 0; f < features_; ++f) v[f] = 0.0f;
-    });
-    std::fill(seen_[level].begin(), seen_[level].end(), 0);
-  });
-}
-
 HashGridEncoding::HashGridEncoding(const HashGridConfig& config, const Eigen::Vector3d& box_extent,
                                    std::uint64_t seed)
     : config_(config) {
@@ -120,27 +110,36 @@ inline void HashGridEncoding::corners(const Level& level, const float* position,
 }
 
 #if defined(__AVX2__) && defined(__FMA__)
-// Eight samples at a time for F = 2 (the configuration everyone uses): corner indices and
-// trilinear weights computed in AVX2 lanes, features fetched with gathers.
-void HashGridEncoding::forwardLevelAvx2(const Level& level, const float* const axes[3], std::size_t n, float* out0,
-                                        float* out1, std::size_t& done) const {
-  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+namespace {
+
+// The constants of one level in AVX2 lanes, and the corners of eight samples at a time: entry
+// (level offset included) and trilinear weight of each of the 8 corners, one sample per lane.
+struct LevelLanes {
   __m256 scale[3];
   __m256i top[3];
-  for (int a = 0; a < 3; ++a) {
-    scale[a] = _mm256_set1_ps(static_cast<float>(level.resolution[a]));
-    top[a] = _mm256_set1_epi32(level.resolution[a] - 1);
+  __m256i mask, offset, stride_y, stride_z;
+  bool hashed;
+
+  LevelLanes(const Eigen::Vector3i& resolution, bool is_hashed, std::size_t level_offset, std::uint32_t size)
+      : hashed(is_hashed) {
+    for (int a = 0; a < 3; ++a) {
+      scale[a] = _mm256_set1_ps(static_cast<float>(resolution[a]));
+      top[a] = _mm256_set1_epi32(resolution[a] - 1);
+    }
+    mask = _mm256_set1_epi32(static_cast<int>(size - 1));
+    offset = _mm256_set1_epi32(static_cast<int>(level_offset));
+    stride_y = _mm256_set1_epi32(hashed ? static_cast<int>(2654435761u) : resolution[0] + 1);
+    stride_z = _mm256_set1_epi32(hashed ? 805459861 : (resolution[0] + 1) * (resolution[1] + 1));
   }
-  const __m256i mask = _mm256_set1_epi32(static_cast<int>(level.size - 1));
-  const __m256i offset = _mm256_set1_epi32(static_cast<int>(level.offset));
-  const __m256i prime_y = _mm256_set1_epi32(static_cast<int>(2654435761u));
-  const __m256i prime_z = _mm256_set1_epi32(805459861);
-  const __m256i stride_y = _mm256_set1_epi32(level.resolution[0] + 1);
-  const __m256i stride_z = _mm256_set1_epi32((level.resolution[0] + 1) * (level.resolution[1] + 1));
-  const __m256i unit = _mm256_set1_epi32(1);
-  const float* table = parameters_.data();
-  std::size_t i = 0;
-  for (; i + 8 <= n; i += 8) {
+
+  struct Corners {
+    __m256i entry[8];
+    __m256 weight[8];
+  };
+
+  void corners(const float* const axes[3], std::size_t i, Corners& out) const {
+    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+    const __m256i unit = _mm256_set1_epi32(1);
     __m256i cell[3];
     __m256 weight[3][2];
     for (int a = 0; a < 3; ++a) {
@@ -149,36 +148,151 @@ void HashGridEncoding::forwardLevelAvx2(const Level& level, const float* const a
       weight[a][1] = _mm256_sub_ps(x, _mm256_cvtepi32_ps(cell[a]));
       weight[a][0] = _mm256_sub_ps(one, weight[a][1]);
     }
+    // Per-axis terms of the index for the lower and upper corner: x + y*py + z*pz, hashed with XOR.
     __m256i term[3][2];
     term[0][0] = cell[0];
     term[0][1] = _mm256_add_epi32(cell[0], unit);
-    if (level.hashed) {
-      term[1][0] = _mm256_mullo_epi32(cell[1], prime_y);
-      term[1][1] = _mm256_mullo_epi32(_mm256_add_epi32(cell[1], unit), prime_y);
-      term[2][0] = _mm256_mullo_epi32(cell[2], prime_z);
-      term[2][1] = _mm256_mullo_epi32(_mm256_add_epi32(cell[2], unit), prime_z);
-    } else {
-      term[1][0] = _mm256_mullo_epi32(cell[1], stride_y);
-      term[1][1] = _mm256_add_epi32(term[1][0], stride_y);
-      term[2][0] = _mm256_mullo_epi32(cell[2], stride_z);
-      term[2][1] = _mm256_add_epi32(term[2][0], stride_z);
-    }
-    __m256 feature0 = zero, feature1 = zero;
+    term[1][0] = _mm256_mullo_epi32(cell[1], stride_y);
+    term[1][1] = _mm256_add_epi32(term[1][0], stride_y);
+    term[2][0] = _mm256_mullo_epi32(cell[2], stride_z);
+    term[2][1] = _mm256_add_epi32(term[2][0], stride_z);
     for (int c = 0; c < 8; ++c) {
       const int bx = c & 1, by = (c >> 1) & 1, bz = (c >> 2) & 1;
-      __m256i index = level.hashed ? _mm256_and_si256(_mm256_xor_si256(_mm256_xor_si256(term[0][bx], term[1][by]), term[2][bz]), mask)
-                                   : _mm256_add_epi32(_mm256_add_epi32(term[0][bx], term[1][by]), term[2][bz]);
-      index = _mm256_slli_epi32(_mm256_add_epi32(index, offset), 1);  // float index of feature 0
-      const __m256 w = _mm256_mul_ps(_mm256_mul_ps(weight[0][bx], weight[1][by]), weight[2][bz]);
-      feature0 = _mm256_fmadd_ps(w, _mm256_i32gather_ps(table, index, 4), feature0);
-      feature1 = _mm256_fmadd_ps(w, _mm256_i32gather_ps(table + 1, index, 4), feature1);
+      const __m256i index =
+          hashed ? _mm256_and_si256(_mm256_xor_si256(_mm256_xor_si256(term[0][bx], term[1][by]), term[2][bz]), mask)
+                 : _mm256_add_epi32(_mm256_add_epi32(term[0][bx], term[1][by]), term[2][bz]);
+      out.entry[c] = _mm256_add_epi32(index, offset);
+      out.weight[c] = _mm256_mul_ps(_mm256_mul_ps(weight[0][bx], weight[1][by]), weight[2][bz]);
     }
-    _mm256_storeu_ps(out0 + i, feature0);
-    _mm256_storeu_ps(out1 + i, feature1);
   }
-  done = i;
+};
+
+// The corners of batch after batch of eight samples, computed a few batches ahead of their use
+// and, for a table that does not fit in cache (the hashed levels, read at random), with their
+// entries' cache lines asked for then (F = 2: an entry is 8 bytes).
+class CornerPipeline {
+ public:
+  static constexpr std::size_t kAhead = 3;
+
+  CornerPipeline(const LevelLanes& lanes, const float* const axes[3], std::size_t batches, const float* table)
+      : lanes_(lanes), axes_(axes), batches_(batches), table_(table) {
+    for (std::size_t b = 0; b < std::min(kAhead, batches); ++b) prepare(b);
+  }
+  // The corners of batch b (batches are taken in order).
+  const LevelLanes::Corners& next(std::size_t b) {
+    if (b + kAhead < batches_) prepare(b + kAhead);
+    return ring_[b % (kAhead + 1)];
+  }
+
+ private:
+  void prepare(std::size_t b) {
+    LevelLanes::Corners& corners = ring_[b % (kAhead + 1)];
+    lanes_.corners(axes_, 8 * b, corners);
+    if (!table_) return;
+    alignas(32) std::uint32_t entries[8];
+    for (int c = 0; c < 8; ++c) {
+      _mm256_store_si256(reinterpret_cast<__m256i*>(entries), corners.entry[c]);
+      for (int j = 0; j < 8; ++j) _mm_prefetch(reinterpret_cast<const char*>(table_ + std::size_t(entries[j]) * 2), _MM_HINT_T0);
+    }
+  }
+
+  const LevelLanes& lanes_;
+  const float* const* axes_;
+  std::size_t batches_;
+  const float* table_;
+  LevelLanes::Corners ring_[kAhead + 1];
+};
+
+}  // namespace
+
+// Eight samples at a time for F = 2 (the configuration everyone uses): corners in AVX2 lanes, both
+// features of an entry fetched by one 64-bit gather (four samples per gather), the entries of the
+// batches ahead prefetched while these are read.
+void HashGridEncoding::forwardLevelAvx2(const Level& level, const float* const axes[3], std::size_t n, float* out0,
+                                        float* out1, std::size_t& done) const {
+  const LevelLanes lanes(level.resolution, level.hashed, level.offset, level.size);
+  const long long* pairs = reinterpret_cast<const long long*>(parameters_.data());  // (f0, f1) per entry
+  const std::size_t batches = n / 8;
+  CornerPipeline pipeline(lanes, axes, batches, level.hashed ? parameters_.data() : nullptr);
+  for (std::size_t b = 0; b < batches; ++b) {
+    const std::size_t i = 8 * b;
+    const LevelLanes::Corners& current = pipeline.next(b);
+    // Lanes (f0, f1) of samples 0-3 and 4-7, interleaved.
+    __m256 low = _mm256_setzero_ps(), high = _mm256_setzero_ps();
+    for (int c = 0; c < 8; ++c) {
+      const __m256 entries_low = _mm256_castsi256_ps(
+          _mm256_i32gather_epi64(pairs, _mm256_castsi256_si128(current.entry[c]), 8));
+      const __m256 entries_high = _mm256_castsi256_ps(
+          _mm256_i32gather_epi64(pairs, _mm256_extracti128_si256(current.entry[c], 1), 8));
+      // Weights of samples 0-3 and 4-7, each repeated for its two features.
+      const __m256 w = current.weight[c];
+      const __m256 w_low = _mm256_permutevar8x32_ps(w, _mm256_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3));
+      const __m256 w_high = _mm256_permutevar8x32_ps(w, _mm256_setr_epi32(4, 4, 5, 5, 6, 6, 7, 7));
+      low = _mm256_fmadd_ps(w_low, entries_low, low);
+      high = _mm256_fmadd_ps(w_high, entries_high, high);
+    }
+    // Deinterleave: f0 of the 8 samples, then f1.
+    const __m256i even = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+    const __m256 a = _mm256_permutevar8x32_ps(low, even), h = _mm256_permutevar8x32_ps(high, even);
+    _mm256_storeu_ps(out0 + i, _mm256_permute2f128_ps(a, h, 0x20));
+    _mm256_storeu_ps(out1 + i, _mm256_permute2f128_ps(a, h, 0x31));
+  }
+  done = 8 * batches;
+}
+
+// Eight samples at a time for F = 2: corners in AVX2 lanes, then the scatter (no AVX2 scatter
+// exists) of the samples with a gradient, the entries of the batches ahead prefetched meanwhile.
+void HashGridEncoding::backwardLevelAvx2(int l, const float* const axes[3], std::size_t n, const float* dy0,
+                                         const float* dy1, SparseGridGradient& gradient, std::size_t& done) const {
+  const Level& level = levels_[l];
+  const LevelLanes lanes(level.resolution, level.hashed, level.offset, level.size);
+  const std::size_t batches = n / 8;
+  CornerPipeline pipeline(lanes, axes, batches, level.hashed ? gradient.values().data() : nullptr);
+  alignas(32) std::uint32_t entries[8];
+  alignas(32) float g0[8], g1[8];
+  for (std::size_t b = 0; b < batches; ++b) {
+    const std::size_t i = 8 * b;
+    const LevelLanes::Corners& current = pipeline.next(b);
+    const __m256 d0 = _mm256_loadu_ps(dy0 + i), d1 = _mm256_loadu_ps(dy1 + i);
+    const __m256 zero = _mm256_setzero_ps();
+    // Samples whose features got no gradient touch nothing (as the scalar path).
+    const int live = _mm256_movemask_ps(_mm256_or_ps(_mm256_cmp_ps(d0, zero, _CMP_NEQ_UQ),
+                                                     _mm256_cmp_ps(d1, zero, _CMP_NEQ_UQ)));
+    if (live) {
+      for (int c = 0; c < 8; ++c) {
+        _mm256_store_si256(reinterpret_cast<__m256i*>(entries), current.entry[c]);
+        _mm256_store_ps(g0, _mm256_mul_ps(current.weight[c], d0));
+        _mm256_store_ps(g1, _mm256_mul_ps(current.weight[c], d1));
+        for (int bits = live; bits; bits &= bits - 1) {
+          const int j = __builtin_ctz(bits);
+          gradient.addPair(l, entries[j], g0[j], g1[j]);
+        }
+      }
+    }
+  }
+  done = 8 * batches;
 }
 #endif
+
+namespace {
+using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// to = from, between the two storage orders, in column blocks on all threads (a serial copy of a
+// batch's features would leave the other cores idle for a tenth of the encoding).
+template <typename To, typename From>
+void copyColumns(To& to, const From& from) {
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, from.cols(), 4096), [&](const auto& range) {
+    to.middleCols(range.begin(), range.size()) = from.middleCols(range.begin(), range.size());
+  });
+}
+
+// The three coordinates of n samples (x y z per sample) as three rows.
+RowMajor splitAxes(const float* positions, std::size_t n) {
+  RowMajor axes(3, static_cast<Eigen::Index>(n));
+  copyColumns(axes, Eigen::Map<const Eigen::MatrixXf>(positions, 3, static_cast<Eigen::Index>(n)));
+  return axes;
+}
+}  // namespace
 
 void HashGridEncoding::forward(const float* positions, std::size_t n, float* features) const {
   const int F = config_.features_per_level;
@@ -186,10 +300,9 @@ void HashGridEncoding::forward(const float* positions, std::size_t n, float* fea
   // One level at a time per thread, so that each level's table stays in cache while all samples
   // are looked up in it; results go to feature-major rows (no two threads share a cache line),
   // then are transposed into the per-sample columns.
-  std::vector<float> axes(3 * n), rows(std::size_t(dims) * n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int a = 0; a < 3; ++a) axes[a * n + i] = positions[3 * i + a];
-  const float* const axis_rows[3] = {axes.data(), axes.data() + n, axes.data() + 2 * n};
+  const RowMajor axes = splitAxes(positions, n);
+  RowMajor rows(dims, static_cast<Eigen::Index>(n));
+  const float* const axis_rows[3] = {axes.row(0).data(), axes.row(1).data(), axes.row(2).data()};
   tbb::parallel_for(0, config_.levels, [&](int l) {
     const Level& level = levels_[l];
     float* out = rows.data() + std::size_t(l) * F * n;
@@ -208,28 +321,37 @@ void HashGridEncoding::forward(const float* positions, std::size_t n, float* fea
       }
     }
   });
-  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  Eigen::Map<Eigen::MatrixXf>(features, dims, static_cast<Eigen::Index>(n)) =
-      Eigen::Map<const RowMajor>(rows.data(), dims, static_cast<Eigen::Index>(n));
+  Eigen::Map<Eigen::MatrixXf> columns(features, dims, static_cast<Eigen::Index>(n));
+  copyColumns(columns, rows);
 }
 
 void HashGridEncoding::backward(const float* positions, std::size_t n, const float* feature_gradients,
                                 SparseGridGradient& gradient) const {
   const int F = config_.features_per_level;
   const int dims = outputDims();
+  // The gradients as feature-major rows, so that each level reads only its own.
+  const RowMajor axes = splitAxes(positions, n);
+  RowMajor rows(dims, static_cast<Eigen::Index>(n));
+  copyColumns(rows, Eigen::Map<const Eigen::MatrixXf>(feature_gradients, dims, static_cast<Eigen::Index>(n)));
+  const float* const axis_rows[3] = {axes.row(0).data(), axes.row(1).data(), axes.row(2).data()};
   // One thread per level: each level's gradient entries are written by a single thread.
   tbb::parallel_for(0, config_.levels, [&](int l) {
     const Level& level = levels_[l];
+    const float* dy = rows.data() + std::size_t(l) * F * n;
+    std::size_t done = 0;
+#if defined(__AVX2__) && defined(__FMA__)
+    if (F == 2) backwardLevelAvx2(l, axis_rows, n, dy, dy + n, gradient, done);
+#endif
     Corners c;
     float g[8];
-    for (std::size_t i = 0; i < n; ++i) {
-      const float* dy = feature_gradients + std::size_t(dims) * i + l * F;
+    for (std::size_t i = done; i < n; ++i) {
       bool zero = true;
-      for (int f = 0; f < F; ++f) zero &= dy[f] == 0.0f;
+      for (int f = 0; f < F; ++f) zero &= dy[f * n + i] == 0.0f;
       if (zero) continue;
-      corners(level, positions + 3 * i, c);
+      const float p[3] = {axis_rows[0][i], axis_rows[1][i], axis_rows[2][i]};
+      corners(level, p, c);
       for (int k = 0; k < 8; ++k) {
-        for (int f = 0; f < F; ++f) g[f] = c.weight[k] * dy[f];
+        for (int f = 0; f < F; ++f) g[f] = c.weight[k] * dy[f * n + i];
         gradient.add(l, c.entry[k], g);
       }
     }

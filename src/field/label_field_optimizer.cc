@@ -15,7 +15,6 @@ LabelFieldOptimizer::LabelFieldOptimizer(LabelField& field)
 void LabelFieldOptimizer::step(float learning_rate) {
   grid_adam_.step(field_.grid().parameters(), grid_gradient_, learning_rate);
   network_adam_.step(field_.network().parameters(), network_gradient_, learning_rate);
-  grid_gradient_.clear();
   std::fill(network_gradient_.begin(), network_gradient_.end(), 0.0f);
 }
 

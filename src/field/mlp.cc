@@ -1,5 +1,7 @@
 #include "aerial_lift/field/mlp.h"
 
+#include "aerial_lift/field/narrow_product.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -51,18 +53,24 @@ void Mlp::forward(const Eigen::MatrixXf& input, Eigen::MatrixXf& output, Cache* 
     for (auto& h : cache->hidden) h.resize(config_.hidden, n);
   }
   forEachBlock(n, [&](Eigen::Index begin, Eigen::Index count) {
-    Eigen::MatrixXf current, next;
+    // Without a cache the hidden activations of the block live in two buffers in turn.
+    Eigen::MatrixXf buffers[2];
+    const float* current = input.col(begin).data();
     for (int layer = 0; layer < layerCount(); ++layer) {
-      if (layer == 0)
-        next.noalias() = weights(layer) * input.middleCols(begin, count);
-      else
-        next.noalias() = weights(layer) * current;
-      if (layer == layerCount() - 1) break;
-      next = next.cwiseMax(0.0f);
-      if (cache) cache->hidden[layer].middleCols(begin, count) = next;
-      current.swap(next);
+      const bool last = layer == layerCount() - 1;
+      float* next;
+      if (last) {
+        next = output.col(begin).data();
+      } else if (cache) {
+        next = cache->hidden[layer].col(begin).data();
+      } else {
+        buffers[layer % 2].resize(config_.hidden, count);
+        next = buffers[layer % 2].data();
+      }
+      narrowProduct(parameters_.data() + offsets_[layer], layerOutputs(layer), layerInputs(layer), current, count, next,
+                    last ? NarrowOutput::kLinear : NarrowOutput::kRelu);
+      current = next;
     }
-    output.middleCols(begin, count) = next;
   });
 }
 
@@ -70,26 +78,36 @@ void Mlp::backward(const Eigen::MatrixXf& input, const Cache& cache, const Eigen
                    std::vector<float>& weight_gradient, Eigen::MatrixXf* input_gradient) const {
   const Eigen::Index n = input.cols();
   if (input_gradient) input_gradient->resize(config_.inputs, n);
+  std::vector<Eigen::MatrixXf> transposed(layerCount());
+  for (int layer = 0; layer < layerCount(); ++layer) transposed[layer] = weights(layer).transpose();
   tbb::enumerable_thread_specific<std::vector<float>> local(
       [&] { return std::vector<float>(parameters_.size(), 0.0f); });
   forEachBlock(n, [&](Eigen::Index begin, Eigen::Index count) {
     std::vector<float>& gradient = local.local();
-    Eigen::MatrixXf delta = output_gradient.middleCols(begin, count), previous;
+    Eigen::MatrixXf buffers[2];
+    const float* delta = output_gradient.col(begin).data();
     for (int layer = layerCount() - 1; layer >= 0; --layer) {
-      Eigen::Map<Eigen::MatrixXf> dw(gradient.data() + offsets_[layer], layerOutputs(layer), layerInputs(layer));
+      const int outputs = layerOutputs(layer), inputs = layerInputs(layer);
+      Eigen::Map<Eigen::MatrixXf> dw(gradient.data() + offsets_[layer], outputs, inputs);
+      const Eigen::Map<const Eigen::MatrixXf> d(delta, outputs, count);
       if (layer == 0)
-        dw.noalias() += delta * input.middleCols(begin, count).transpose();
+        dw.noalias() += d * input.middleCols(begin, count).transpose();
       else
-        dw.noalias() += delta * cache.hidden[layer - 1].middleCols(begin, count).transpose();
+        dw.noalias() += d * cache.hidden[layer - 1].middleCols(begin, count).transpose();
       if (layer == 0 && !input_gradient) break;
-      previous.noalias() = weights(layer).transpose() * delta;
-      if (layer > 0) {
-        const auto activation = cache.hidden[layer - 1].middleCols(begin, count);
-        previous = (activation.array() > 0.0f).select(previous, 0.0f);
+      float* previous;
+      if (layer == 0) {
+        previous = input_gradient->col(begin).data();
+      } else {
+        buffers[layer % 2].resize(inputs, count);
+        previous = buffers[layer % 2].data();
       }
-      delta.swap(previous);
+      // Through the layer, then (below the first layer) through the ReLU of the layer before.
+      narrowProduct(transposed[layer].data(), inputs, outputs, delta, count, previous,
+                    layer > 0 ? NarrowOutput::kMaskedByPositive : NarrowOutput::kLinear,
+                    layer > 0 ? cache.hidden[layer - 1].col(begin).data() : nullptr);
+      delta = previous;
     }
-    if (input_gradient) input_gradient->middleCols(begin, count) = delta;
   });
   for (const auto& g : local)
     for (std::size_t k = 0; k < g.size(); ++k) weight_gradient[k] += g[k];

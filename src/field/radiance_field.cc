@@ -74,7 +74,9 @@ void RadianceField::evaluateGeometry(const float* positions, std::size_t n, Geom
   grid_.forward(positions, n, out.encoded.data());
   density_.forward(out.encoded, out.features, cache);
   out.sigma.resize(n);
-  for (std::size_t i = 0; i < n; ++i) out.sigma[i] = density(out.features(0, static_cast<Eigen::Index>(i)));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i < range.end(); ++i) out.sigma[i] = density(out.features(0, static_cast<Eigen::Index>(i)));
+  });
 }
 
 void RadianceField::evaluateDensity(const std::vector<float>& positions, std::vector<float>& sigma) const {
@@ -100,7 +102,10 @@ void RadianceField::evaluateColour(const Eigen::MatrixXf& features, const float*
     }
   });
   colour_.forward(input, rgb, cache);
-  rgb = (1.0f + (-rgb.array()).exp()).inverse().matrix();
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 8192), [&](const auto& range) {
+    auto block = rgb.middleCols(range.begin(), range.size()).array();
+    block = (1.0f + (-block).exp()).inverse();
+  });
 }
 
 }  // namespace aerial_lift

@@ -24,7 +24,7 @@ TEST(GradientCheck, HashGridParameters) {
   std::mt19937 random(1);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   for (float& p : grid.parameters()) p = unit(random) - 0.5f;
-  const int n = 7;
+  const int n = 21;  // two batches of eight (the vectorised path) and a scalar tail
   std::vector<float> positions(3 * n);
   for (float& p : positions) p = unit(random);
   std::vector<float> c(grid.outputDims() * n);
@@ -56,17 +56,30 @@ TEST(GradientCheck, HashGridParameters) {
         ++checked;
       }
   EXPECT_GT(checked, 100);
-  gradient.clear();
+  // The optimiser's pass: runs of consecutive touched entries, the same entries, then all cleared.
+  std::vector<std::pair<int, std::uint32_t>> consumed;
+  for (int level = 0; level < config.levels; ++level)
+    gradient.consumeTouched(level, [&](std::uint32_t first, std::uint32_t count, const float*) {
+      for (std::uint32_t e = first; e < first + count; ++e) consumed.emplace_back(level, e);
+    });
+  EXPECT_EQ(consumed, touched);
+  EXPECT_EQ(gradient.touchedCount(), 0u);
   for (float v : gradient.values()) ASSERT_EQ(v, 0.0f);
 }
 
-// Batches take the vectorised path, single samples the scalar one: both must agree.
-TEST(HashGrid, BatchedAndSingleSampleEncodingsAgree) {
+// Six levels over a flat box, the finer ones hashed into a small table.
+HashGridConfig smallHashedGrid() {
   HashGridConfig config;
   config.levels = 6;
   config.log2_table_size = 10;
   config.coarsest_resolution = 3;
   config.finest_resolution = 90;
+  return config;
+}
+
+// Batches take the vectorised path, single samples the scalar one: both must agree.
+TEST(HashGrid, BatchedAndSingleSampleEncodingsAgree) {
+  const HashGridConfig config = smallHashedGrid();
   HashGridEncoding grid(config, {5.0, 3.0, 1.0}, 9);
   std::mt19937 random(4);
   std::uniform_real_distribution<float> unit(-0.1f, 1.1f);  // some outside the box: clamped
@@ -79,6 +92,33 @@ TEST(HashGrid, BatchedAndSingleSampleEncodingsAgree) {
     grid.forward(positions.data() + 3 * i, 1, single.data());
     for (int d = 0; d < dims; ++d) EXPECT_NEAR(batch[dims * i + d], single[d], 1e-5f) << "sample " << i << " dim " << d;
   }
+}
+
+// The batched backward pass (vectorised, prefetching) scatters what one sample at a time does,
+// and samples without a gradient touch no entry.
+TEST(HashGrid, BatchedAndSingleSampleGradientsAgree) {
+  const HashGridConfig config = smallHashedGrid();
+  HashGridEncoding grid(config, {5.0, 3.0, 1.0}, 9);
+  std::mt19937 random(6);
+  std::uniform_real_distribution<float> unit(-0.1f, 1.1f);
+  const int n = 45, dims = grid.outputDims();
+  std::vector<float> positions(3 * n), dy(dims * n);
+  for (float& p : positions) p = unit(random);
+  for (float& g : dy) g = unit(random) - 0.5f;
+  for (int i : {3, 17, 40})
+    for (int d = 0; d < dims; ++d) dy[dims * i + d] = 0.0f;
+  SparseGridGradient batch = grid.makeGradient(), single = grid.makeGradient();
+  grid.backward(positions.data(), n, dy.data(), batch);
+  for (int i = 0; i < n; ++i) grid.backward(positions.data() + 3 * i, 1, dy.data() + dims * i, single);
+  ASSERT_EQ(batch.touchedCount(), single.touchedCount());
+  for (int level = 0; level < config.levels; ++level) {
+    std::vector<std::uint32_t> a, b;
+    batch.forEachTouched(level, [&](std::uint32_t e) { a.push_back(e); });
+    single.forEachTouched(level, [&](std::uint32_t e) { b.push_back(e); });
+    EXPECT_EQ(a, b) << "level " << level;
+  }
+  for (std::size_t k = 0; k < batch.values().size(); ++k)
+    ASSERT_NEAR(batch.values()[k], single.values()[k], 1e-5f) << "parameter " << k;
 }
 
 TEST(GradientCheck, MlpWeightsAndInputs) {

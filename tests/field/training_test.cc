@@ -12,6 +12,7 @@
 
 #include "aerial_lift/core/json_file.h"
 #include "aerial_lift/field/checkpoint.h"
+#include "aerial_lift/field/field_training.h"
 #include "aerial_lift/field/geometry_trainer.h"
 #include "aerial_lift/field/trained_fields.h"
 #include "aerial_lift/scene/scene.h"
@@ -24,6 +25,16 @@ using testing::runAerialLift;
 
 // One tiny scene for the whole suite (each test gets its own run folders).
 const fs::path& tinyScene() { return testing::tinySyntheticScene(2); }
+
+// Iterations follow the scene's training pixels: the small preset's count for it and anything
+// larger, proportionally fewer below it, never fewer than the floor.
+TEST(Train, IterationsFollowTheScenesSize) {
+  EXPECT_EQ(scaledIterations(kReferenceTrainingPixels, 6000, 600), 6000);
+  EXPECT_EQ(scaledIterations(10 * kReferenceTrainingPixels, 6000, 600), 6000);
+  EXPECT_EQ(scaledIterations(kReferenceTrainingPixels / 4, 6000, 600), 1500);
+  EXPECT_EQ(scaledIterations(8 * 160 * 120, 6000, 600), 600);
+  EXPECT_EQ(scaledIterations(8 * 160 * 120, 400, 600), 400);  // a floor above the count is the count
+}
 
 TEST(GeometryTraining, ColourLossDecreases) {
   const Scene scene = Scene::open(tinyScene(), {false});

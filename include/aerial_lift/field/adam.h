@@ -21,7 +21,8 @@ class Adam {
   Adam(const AdamConfig& config, std::size_t parameter_count);
 
   void step(std::vector<float>& parameters, const std::vector<float>& gradient, float learning_rate);
-  void step(std::vector<float>& parameters, const SparseGridGradient& gradient, float learning_rate);
+  // Updates the entries the gradient touched and clears the gradient.
+  void step(std::vector<float>& parameters, SparseGridGradient& gradient, float learning_rate);
 
   std::uint64_t steps() const { return steps_; }
   // Moments and step count, for checkpoints.
@@ -32,7 +33,9 @@ class Adam {
   void setSteps(std::uint64_t steps) { steps_ = steps; }
 
  private:
-  void update(float* parameter, float gradient, std::size_t index, float step_size);
+  // Counts the step and returns its step size (the learning rate over the first moment's bias).
+  float beginStep(float learning_rate);
+  void update(float* parameters, const float* gradient, std::size_t first, std::size_t count, float step_size);
 
   AdamConfig config_;
   std::vector<float> m_, v_;

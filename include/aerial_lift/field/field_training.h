@@ -15,7 +15,7 @@ class Scene;
 class Run;
 
 struct TrainOptions {
-  int iterations = 0;               // 0: the stage's configured count
+  int iterations = 0;               // 0: the stage's configured count, scaled to the scene's training pixels
   double time_budget_seconds = 0;   // 0: none; otherwise the stage ends (done) when it is spent
   int checkpoint_interval = 500;
   bool depth_prior = true;
@@ -28,6 +28,13 @@ struct TrainOptions {
   // "semantic": {...}, "instance": {...}}.
   nlohmann::json config = nlohmann::json::object();
 };
+
+// The stages' default iteration counts were chosen on the `small` preset (52 training photos of
+// 320 x 240). A scene with fewer training pixels needs proportionally fewer iterations (the same
+// passes over each pixel), down to `fewest`; a larger one keeps the default (the time budget, not a
+// longer schedule, bounds its cost).
+constexpr double kReferenceTrainingPixels = 52.0 * 320.0 * 240.0;
+int scaledIterations(double training_pixels, int configured, int fewest);
 
 void trainGeometry(const Scene& scene, Run& run, const TrainOptions& options);
 void trainSemantic(const Scene& scene, Run& run, const TrainOptions& options);

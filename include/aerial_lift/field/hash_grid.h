@@ -10,6 +10,7 @@
 // pass scatter gradients without atomics.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -25,8 +26,8 @@ struct HashGridConfig {
 };
 
 // Gradient of the grid's parameters, kept sparse: a bitmap per level marks the entries a batch
-// touched, so the optimiser and the reset cost what the batch cost, not the table size, and visit
-// the touched entries in memory order.
+// touched, so that the optimiser's step (which also resets the gradient) costs what the batch cost,
+// not the table size, and visits the touched entries in memory order.
 class SparseGridGradient {
  public:
   void resize(std::size_t parameters, const std::vector<std::size_t>& level_offsets, int features);
@@ -41,6 +42,14 @@ class SparseGridGradient {
     float* v = values_.data() + std::size_t(entry) * features_;
     for (int f = 0; f < features_; ++f) v[f] += g[f];
   }
+  // The same for features() == 2.
+  void addPair(int level, std::uint32_t entry, float g0, float g1) {
+    const std::uint32_t local = entry - level_offsets_[level];
+    seen_[level][local >> 6] |= std::uint64_t{1} << (local & 63);
+    float* v = values_.data() + std::size_t(entry) * 2;
+    v[0] += g0;
+    v[1] += g1;
+  }
   // Calls visit(entry) for every touched entry of `level`, in increasing order.
   template <typename Visit>
   void forEachTouched(int level, const Visit& visit) const {
@@ -49,9 +58,28 @@ class SparseGridGradient {
       for (std::uint64_t bits = words[w]; bits; bits &= bits - 1)
         visit(level_offsets_[level] + static_cast<std::uint32_t>(w * 64 + __builtin_ctzll(bits)));
   }
+  // Calls visit(first, count, values of first) for every run of consecutive touched entries of
+  // `level`, in increasing order, and forgets them: the values are zeroed after the visit (an
+  // optimiser's step and the reset in one pass; runs let it work on contiguous memory).
+  template <typename Visit>
+  void consumeTouched(int level, const Visit& visit) {
+    auto& words = seen_[level];
+    for (std::size_t w = 0; w < words.size(); ++w) {
+      std::uint64_t bits = words[w];
+      while (bits) {
+        const int start = __builtin_ctzll(bits);
+        const std::uint64_t rest = ~(bits >> start);
+        const int length = rest ? __builtin_ctzll(rest) : 64 - start;
+        const std::uint32_t first = level_offsets_[level] + static_cast<std::uint32_t>(w * 64 + start);
+        float* v = values_.data() + std::size_t(first) * features_;
+        visit(first, static_cast<std::uint32_t>(length), static_cast<const float*>(v));
+        std::fill(v, v + std::size_t(length) * features_, 0.0f);
+        bits = length + start >= 64 ? 0 : bits & (~std::uint64_t{0} << (start + length));
+      }
+      words[w] = 0;
+    }
+  }
   std::size_t touchedCount() const;
-  // Zeroes the touched entries and forgets them.
-  void clear();
 
  private:
   std::vector<float> values_;
@@ -96,6 +124,9 @@ class HashGridEncoding {
   // Writes features 0 and 1 of samples [0, done) of `level` (F = 2); the caller finishes the rest.
   void forwardLevelAvx2(const Level& level, const float* const axes[3], std::size_t n, float* out0, float* out1,
                         std::size_t& done) const;
+  // Scatters the gradients (dy0, dy1: features 0 and 1) of samples [0, done) of level `l` (F = 2).
+  void backwardLevelAvx2(int l, const float* const axes[3], std::size_t n, const float* dy0, const float* dy1,
+                         SparseGridGradient& gradient, std::size_t& done) const;
 #endif
 
   HashGridConfig config_;

@@ -2,7 +2,8 @@
 // A small fully connected network as tiny-cuda-nn builds them: no biases, ReLU between layers,
 // linear output (the caller applies its output activation). Batches are Eigen column-major
 // matrices (one column per sample); forward and backward split the batch into column blocks run in
-// parallel (TBB), each block a dense matrix product (Eigen, vectorised for the build machine).
+// parallel (TBB). Each layer of a block is a narrow product with its activation fused
+// (narrow_product.h); the weight gradients, long sums over the block's samples, are Eigen products.
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -1,8 +1,8 @@
 #pragma once
 // `aerial_lift bench train`: trains the radiance field with the reference configuration
 // (DESIGN.md §7) on a scene and measures samples/s, rays/s, time per iteration and its parts, peak
-// memory, and the training time until the test views reach 25 dB (PSNR on a fixed subsample of
-// their pixels, measured outside the training time).
+// memory, the training time until the test views reach a target PSNR (on a fixed subsample of
+// their pixels, measured outside the training time), and the step split by phase (train_phases.h).
 
 #include <filesystem>
 #include <nlohmann/json.hpp>

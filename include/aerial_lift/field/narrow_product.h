@@ -1,0 +1,25 @@
+#pragma once
+// One layer of the field's small networks on a batch: Y = op(A X) for a narrow matrix A (M x K,
+// at most a few dozen rows and columns, as the 64-wide layers) and a wide batch X (K x n, one
+// column per sample), all column-major. It is the CPU analogue of tiny-cuda-nn's fully fused MLP
+// layer: A stays in L1 cache, four samples at a time are multiplied in AVX2 registers without the
+// packing a general matrix product does, and the activation (ReLU) or the ReLU's backward mask is
+// applied before the result leaves the registers. Written by hand because no packaged BLAS fuses
+// the activation and Eigen's general product packs X for every block (a tenth of a training step);
+// rows not a multiple of 8, or a build without AVX2/FMA, take Eigen's product.
+
+#include <Eigen/Core>
+
+namespace aerial_lift {
+
+enum class NarrowOutput {
+  kLinear,      // Y = A X
+  kRelu,        // Y = max(A X, 0)
+  kMaskedByPositive,  // Y = A X where mask > 0, else 0 (the ReLU's backward pass; mask is M x n)
+};
+
+// x: K x count (leading dimension K), y: M x count (leading dimension M), a: M x K.
+void narrowProduct(const float* a, int rows, int depth, const float* x, Eigen::Index count, float* y,
+                   NarrowOutput output, const float* mask = nullptr);
+
+}  // namespace aerial_lift
