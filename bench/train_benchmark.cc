@@ -15,10 +15,11 @@
 namespace aerial_lift {
 namespace {
 
-// Test-view pixels (every second row and column) with their true colours.
+// Test-view pixels (every second row and column) with their true colours, view after view.
 struct TestPixels {
   std::vector<Ray> rays;
   std::vector<Eigen::Vector3f> colours;
+  std::vector<std::size_t> view_begin{0};  // the pixels of test view v: [view_begin[v], view_begin[v + 1])
 };
 
 TestPixels testPixels(const Scene& scene, const SceneBox& box) {
@@ -33,17 +34,25 @@ TestPixels testPixels(const Scene& scene, const SceneBox& box) {
         const cv::Vec3b& v = image(r, c);
         out.colours.emplace_back(v[0] / 255.0f, v[1] / 255.0f, v[2] / 255.0f);
       }
+    out.view_begin.push_back(out.rays.size());
   }
   return out;
 }
 
+// The mean over the test views of each view's PSNR, as `eval` reports it.
 double testPsnr(const TrainedFields& fields, const TestPixels& pixels) {
   RayOutputs out;
   FieldRenderer(fields).renderRays(pixels.rays, out);
-  double error = 0;
-  for (std::size_t k = 0; k < pixels.rays.size(); ++k)
-    error += (out.rgb[k].cwiseMax(0.0f).cwiseMin(1.0f) - pixels.colours[k]).squaredNorm() / 3.0;
-  return -10.0 * std::log10(std::max(1e-12, error / pixels.rays.size()));
+  double psnr_sum = 0;
+  const std::size_t views = pixels.view_begin.size() - 1;
+  for (std::size_t v = 0; v < views; ++v) {
+    double error = 0;
+    for (std::size_t k = pixels.view_begin[v]; k < pixels.view_begin[v + 1]; ++k)
+      error += (out.rgb[k].cwiseMax(0.0f).cwiseMin(1.0f) - pixels.colours[k]).squaredNorm() / 3.0;
+    const double mse = error / std::max<std::size_t>(1, pixels.view_begin[v + 1] - pixels.view_begin[v]);
+    psnr_sum += -10.0 * std::log10(std::max(1e-12, mse));
+  }
+  return psnr_sum / std::max<std::size_t>(1, views);
 }
 
 }  // namespace
@@ -51,9 +60,17 @@ double testPsnr(const TrainedFields& fields, const TestPixels& pixels) {
 nlohmann::json runTrainBenchmark(const TrainBenchmarkOptions& options) {
   const Scene scene = Scene::open(options.scene);
   const SceneBox box = SceneBox::fromScene(scene);
-  RadianceFieldConfig field_config;  // the reference configuration of DESIGN.md §7 (no appearance codes)
-  field_config.appearance_dims = 0;
-  GeometryTrainingConfig config;
+  RadianceFieldConfig defaults;
+  if (options.appearance_codes)
+    defaults.appearance_images = static_cast<int>(scene.trainViews().size());
+  else
+    defaults.appearance_dims = 0;  // the reference configuration of DESIGN.md §7
+  const nlohmann::json overrides = options.config.value("geometry", nlohmann::json::object());
+  nlohmann::json field_json = defaults.toJson(), training_json = GeometryTrainingConfig().toJson();
+  field_json.merge_patch(overrides.value("field", nlohmann::json::object()));
+  training_json.merge_patch(overrides.value("training", nlohmann::json::object()));
+  const RadianceFieldConfig field_config = RadianceFieldConfig::fromJson(field_json);
+  GeometryTrainingConfig config = GeometryTrainingConfig::fromJson(training_json);
   config.iterations = options.iterations;
   config.depth_prior = options.depth_prior;
   TrainingPixelsOptions pixel_options;
@@ -97,6 +114,7 @@ nlohmann::json runTrainBenchmark(const TrainBenchmarkOptions& options) {
   progress.finish();
   const nlohmann::json phases = timeGeometryPhases(pixels, box, *fields.radiance, *fields.occupancy, config, 5);
   return {{"scene", options.scene.string()},
+          {"configuration", options.appearance_codes ? "default (appearance codes)" : "reference"},
           {"train_views", scene.trainViews().size()},
           {"test_pixels", test.rays.size()},
           {"iterations", iterations},

@@ -48,12 +48,12 @@ nlohmann::json timeGeometryPhases(const TrainingPixels& pixels, const SceneBox& 
   const double encoding_forward = timed(repeats, [&] { field.grid().forward(samples.positions.data(), n, geometry.encoded.data()); });
   Mlp::Cache density_cache, colour_cache;
   Eigen::MatrixXf colour_input, rgb;
-  const Eigen::MatrixXf no_code;
+  const Eigen::MatrixXf code = field.appearanceCode(-1);  // with appearance codes, the mean for every sample
   const double mlp_forward = timed(repeats, [&] {
     field.densityNetwork().forward(geometry.encoded, geometry.features, &density_cache);
     geometry.sigma.resize(n);
     for (std::size_t i = 0; i < n; ++i) geometry.sigma[i] = field.density(geometry.features(0, static_cast<Eigen::Index>(i)));
-    field.evaluateColour(geometry.features, samples.directions.data(), no_code, colour_input, rgb, &colour_cache);
+    field.evaluateColour(geometry.features, samples.directions.data(), code, colour_input, rgb, &colour_cache);
   });
   std::vector<float> d_sigma(n);
   Eigen::MatrixXf d_rgb(3, static_cast<Eigen::Index>(n));

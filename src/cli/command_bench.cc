@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "aerial_lift/bench/export_benchmark.h"
+#include "aerial_lift/core/json_file.h"
 #include "aerial_lift/bench/query_benchmark.h"
 #include "aerial_lift/bench/train_benchmark.h"
 #include "command.h"
@@ -12,7 +13,8 @@ namespace aerial_lift::cli {
 namespace {
 
 void printTrainBenchmark(const nlohmann::json& r) {
-  std::printf("train benchmark (reference configuration, %s)\n", r["scene"].get<std::string>().c_str());
+  std::printf("train benchmark (%s configuration, %s)\n", r["configuration"].get<std::string>().c_str(),
+              r["scene"].get<std::string>().c_str());
   std::printf("  iterations              %d in %.1f s (%.3f s/iteration)\n", r["iterations"].get<int>(),
               r["train_seconds"].get<double>(), r["seconds_per_iteration"].get<double>());
   std::printf("  samples/s               %.0f (forward + backward + optimiser)\n", r["samples_per_second"].get<double>());
@@ -93,8 +95,15 @@ void setupBench(CLI::App& app, const GlobalOptions&) {
   command->add_option("--eval-every", train->evaluate_every, "Iterations between test-PSNR measurements");
   command->add_option("--target-psnr", train->target_psnr, "Test PSNR (dB) whose training time is reported");
   command->add_flag("!--no-depth-prior", train->depth_prior, "Without the MVS depth prior");
+  command->add_flag("--appearance-codes", train->appearance_codes,
+                    "The default field of train and demo (the training views' appearance codes; test PSNR with their mean "
+                    "code) instead of the reference configuration");
+  auto config_file = std::make_shared<std::string>();
+  command->add_option("--config", *config_file,
+                      "JSON overrides as for train --config (its geometry object: field and training)");
   command->add_flag("--json", *json, "Print JSON");
-  command->callback([train, json] {
+  command->callback([train, json, config_file] {
+    if (!config_file->empty()) train->config = readJsonFile(*config_file);
     const nlohmann::json result = runTrainBenchmark(*train);
     if (*json)
       std::cout << result.dump(2) << "\n";

@@ -10,26 +10,32 @@ namespace aerial_lift {
 Adam::Adam(const AdamConfig& config, std::size_t parameter_count)
     : config_(config), m_(parameter_count, 0.0f), v_(parameter_count, 0.0f) {}
 
+namespace {
+
+// One Adam update of parameters p with moments m, v and gradient g: one scalar each, or Eigen arrays.
+template <typename Value, typename Gradient>
+void adamUpdate(Value& p, Value& m, Value& v, const Gradient& g, const AdamConfig& config, float step_size,
+                float bias2) {
+  using std::sqrt;
+  m = config.beta1 * m + (1 - config.beta1) * g;
+  v = config.beta2 * v + (1 - config.beta2) * g * g;
+  p -= step_size * m / (sqrt(v / bias2) + config.epsilon);
+}
+
+}  // namespace
+
 // Parameters [first, first + count) with their gradients: vectorised (Eigen arrays) for long
 // runs (the MLPs, the dense levels), one by one for the short runs of the hashed levels.
 void Adam::update(float* parameters, const float* gradient, std::size_t first, std::size_t count, float step_size) {
   constexpr std::size_t kShortRun = 16;
   if (count < kShortRun) {
-    for (std::size_t k = first; k < first + count; ++k) {
-      const float g = gradient[k - first];
-      m_[k] = config_.beta1 * m_[k] + (1 - config_.beta1) * g;
-      v_[k] = config_.beta2 * v_[k] + (1 - config_.beta2) * g * g;
-      parameters[k] -= step_size * m_[k] / (std::sqrt(v_[k] / bias2_) + config_.epsilon);
-    }
+    for (std::size_t k = first; k < first + count; ++k)
+      adamUpdate(parameters[k], m_[k], v_[k], gradient[k - first], config_, step_size, bias2_);
     return;
   }
-  using Array = Eigen::Map<Eigen::ArrayXf>;
   const auto n = static_cast<Eigen::Index>(count);
-  Array p(parameters + first, n), m(m_.data() + first, n), v(v_.data() + first, n);
-  const Eigen::Map<const Eigen::ArrayXf> g(gradient, n);
-  m = config_.beta1 * m + (1 - config_.beta1) * g;
-  v = config_.beta2 * v + (1 - config_.beta2) * g.square();
-  p -= step_size * m / ((v / bias2_).sqrt() + config_.epsilon);
+  Eigen::Map<Eigen::ArrayXf> p(parameters + first, n), m(m_.data() + first, n), v(v_.data() + first, n);
+  adamUpdate(p, m, v, Eigen::Map<const Eigen::ArrayXf>(gradient, n), config_, step_size, bias2_);
 }
 
 float Adam::beginStep(float learning_rate) {

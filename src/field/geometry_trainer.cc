@@ -1,6 +1,5 @@
 #include "aerial_lift/field/geometry_trainer.h"
 
-#include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
 
@@ -8,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "aerial_lift/field/column_blocks.h"
 #include "aerial_lift/field/volume_rendering.h"
 
 namespace aerial_lift {
@@ -15,22 +15,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-// Copies the listed columns of `from` into `to`.
-void gatherColumns(const Eigen::MatrixXf& from, const std::vector<std::uint32_t>& columns, Eigen::MatrixXf& to) {
-  to.resize(from.rows(), static_cast<Eigen::Index>(columns.size()));
-  tbb::parallel_for(std::size_t(0), columns.size(), std::size_t(4096), [&](std::size_t begin) {
-    const std::size_t end = std::min(columns.size(), begin + 4096);
-    for (std::size_t k = begin; k < end; ++k) to.col(static_cast<Eigen::Index>(k)) = from.col(columns[k]);
-  });
-}
-
-// body(begin, count) over blocks of columns, on all threads.
-template <typename Body>
-void forEachColumnBlock(Eigen::Index columns, const Body& body) {
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, columns, 4096),
-                    [&](const auto& range) { body(range.begin(), range.size()); });
-}
 
 template <typename T>
 void gatherRows(const std::vector<T>& from, int width, const std::vector<std::uint32_t>& rows, std::vector<T>& to) {
@@ -260,7 +244,7 @@ StepStatistics GeometryTrainer::step() {
   const auto live_columns = static_cast<Eigen::Index>(live_count);
   const int geometry_features = field_.config().geometry_features;
   Eigen::MatrixXf d_logits(3, live_columns), d_colour_input, d_encoded, d_features(geometry_features, live_columns);
-  forEachColumnBlock(live_columns, [&](Eigen::Index begin, Eigen::Index count) {
+  forEachColumnBlock(live_columns, kColumnBlock, [&](Eigen::Index begin, Eigen::Index count) {
     const auto y = rgb.middleCols(begin, count).array();
     d_logits.middleCols(begin, count) = (d_rgb.middleCols(begin, count).array() * y * (1.0f - y)).matrix();
   });
@@ -274,7 +258,7 @@ StepStatistics GeometryTrainer::step() {
     }
   // The geometry features' rows of the colour input's gradient, plus the density's through
   // trunc_exp: d(sigma)/d(raw) = sigma (the clamped exponential), as instant-ngp.
-  forEachColumnBlock(live_columns, [&](Eigen::Index begin, Eigen::Index count) {
+  forEachColumnBlock(live_columns, kColumnBlock, [&](Eigen::Index begin, Eigen::Index count) {
     d_features.middleCols(begin, count) = d_colour_input.block(0, begin, geometry_features, count);
     for (Eigen::Index k = begin; k < begin + count; ++k) d_features(0, k) += d_sigma[k] * sigma[k];
   });

@@ -3,7 +3,8 @@
 
 #include "aerial_lift/field/hash_grid.h"
 
-#include <tbb/blocked_range.h>
+#include "aerial_lift/field/column_blocks.h"
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -276,15 +277,6 @@ void HashGridEncoding::backwardLevelAvx2(int l, const float* const axes[3], std:
 
 namespace {
 using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-// to = from, between the two storage orders, in column blocks on all threads (a serial copy of a
-// batch's features would leave the other cores idle for a tenth of the encoding).
-template <typename To, typename From>
-void copyColumns(To& to, const From& from) {
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, from.cols(), 4096), [&](const auto& range) {
-    to.middleCols(range.begin(), range.size()) = from.middleCols(range.begin(), range.size());
-  });
-}
 
 // The three coordinates of n samples (x y z per sample) as three rows.
 RowMajor splitAxes(const float* positions, std::size_t n) {

@@ -1,10 +1,14 @@
 #include "aerial_lift/field/instance_trainer.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/field/assignment_loss.h"
+#include "aerial_lift/field/column_blocks.h"
 #include "aerial_lift/field/weighted_samples.h"
 #include "aerial_lift/scene/scene.h"
 
@@ -107,9 +111,13 @@ LabelStepStatistics InstanceTrainer::step() {
   head_.forward(samples.positions.data(), samples.geometry, input, outputs, &cache);
   const int dims = head_.outputs();
   const std::size_t n = rays.size();
+  const auto ray_count = static_cast<Eigen::Index>(n);
   auto render = [&](const Eigen::MatrixXf& per_sample) {
-    Eigen::MatrixXf rendered = Eigen::MatrixXf::Zero(dims, static_cast<Eigen::Index>(n));
-    for (std::size_t r = 0; r < n; ++r) rendered.col(static_cast<Eigen::Index>(r)) = compositeAlongRay(samples, per_sample, r);
+    Eigen::MatrixXf rendered(dims, ray_count);
+    forEachColumnBlock(ray_count, kColumnBlock, [&](Eigen::Index begin, Eigen::Index count) {
+      for (Eigen::Index r = begin; r < begin + count; ++r)
+        rendered.col(r) = compositeAlongRay(samples, per_sample, static_cast<std::size_t>(r));
+    });
     return rendered;
   };
   const Eigen::MatrixXf rendered = render(outputs);
@@ -137,9 +145,11 @@ LabelStepStatistics InstanceTrainer::step() {
     d_rendered.middleCols(begin, count) += group_gradient;
   }
   Eigen::MatrixXf d_outputs(dims, outputs.cols());
-  for (std::size_t r = 0; r < n; ++r)
-    for (std::uint32_t s = samples.ray_begin[r]; s < samples.ray_begin[r + 1]; ++s)
-      d_outputs.col(s) = samples.weights[s] * d_rendered.col(static_cast<Eigen::Index>(r));
+  forEachColumnBlock(ray_count, kColumnBlock, [&](Eigen::Index begin, Eigen::Index count) {
+    for (Eigen::Index r = begin; r < begin + count; ++r)
+      for (std::uint32_t s = samples.ray_begin[r]; s < samples.ray_begin[r + 1]; ++s)
+        d_outputs.col(s) = samples.weights[s] * d_rendered.col(r);
+  });
   head_.backward(samples.positions.data(), input, cache, d_outputs, optimizer_.networkGradient(),
                  optimizer_.gridGradient());
   optimizer_.step(decayedLearningRate(config_.learning_rate, config_.final_learning_rate, iteration_,
@@ -147,7 +157,9 @@ LabelStepStatistics InstanceTrainer::step() {
   if (slow_head_) {
     const float m = config_.slow_momentum;
     auto ema = [m](std::vector<float>& slow, const std::vector<float>& fast) {
-      for (std::size_t k = 0; k < slow.size(); ++k) slow[k] = m * slow[k] + (1 - m) * fast[k];
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, slow.size(), 1 << 16), [&](const auto& range) {
+        for (std::size_t k = range.begin(); k < range.end(); ++k) slow[k] = m * slow[k] + (1 - m) * fast[k];
+      });
     };
     ema(slow_head_->network().parameters(), head_.network().parameters());
     ema(slow_head_->grid().parameters(), head_.grid().parameters());

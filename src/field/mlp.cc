@@ -1,25 +1,16 @@
 #include "aerial_lift/field/mlp.h"
 
+#include "aerial_lift/field/column_blocks.h"
 #include "aerial_lift/field/narrow_product.h"
 
-#include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <random>
 
 namespace aerial_lift {
 namespace {
-constexpr Eigen::Index kBlock = 2048;  // samples per parallel block
-
-template <typename Body>
-void forEachBlock(Eigen::Index n, const Body& body) {
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, kBlock), [&](const auto& range) {
-    for (Eigen::Index begin = range.begin(); begin < range.end(); begin += kBlock)
-      body(begin, std::min(kBlock, range.end() - begin));
-  });
-}
+constexpr Eigen::Index kBlock = 2048;  // samples per parallel block: a block's activations stay in L2
 }  // namespace
 
 Mlp::Mlp(const MlpConfig& config, std::uint64_t seed) : config_(config) {
@@ -52,7 +43,7 @@ void Mlp::forward(const Eigen::MatrixXf& input, Eigen::MatrixXf& output, Cache* 
     cache->hidden.resize(config_.hidden_layers);
     for (auto& h : cache->hidden) h.resize(config_.hidden, n);
   }
-  forEachBlock(n, [&](Eigen::Index begin, Eigen::Index count) {
+  forEachColumnBlock(n, kBlock, [&](Eigen::Index begin, Eigen::Index count) {
     // Without a cache the hidden activations of the block live in two buffers in turn.
     Eigen::MatrixXf buffers[2];
     const float* current = input.col(begin).data();
@@ -82,18 +73,14 @@ void Mlp::backward(const Eigen::MatrixXf& input, const Cache& cache, const Eigen
   for (int layer = 0; layer < layerCount(); ++layer) transposed[layer] = weights(layer).transpose();
   tbb::enumerable_thread_specific<std::vector<float>> local(
       [&] { return std::vector<float>(parameters_.size(), 0.0f); });
-  forEachBlock(n, [&](Eigen::Index begin, Eigen::Index count) {
+  forEachColumnBlock(n, kBlock, [&](Eigen::Index begin, Eigen::Index count) {
     std::vector<float>& gradient = local.local();
     Eigen::MatrixXf buffers[2];
     const float* delta = output_gradient.col(begin).data();
     for (int layer = layerCount() - 1; layer >= 0; --layer) {
       const int outputs = layerOutputs(layer), inputs = layerInputs(layer);
-      Eigen::Map<Eigen::MatrixXf> dw(gradient.data() + offsets_[layer], outputs, inputs);
-      const Eigen::Map<const Eigen::MatrixXf> d(delta, outputs, count);
-      if (layer == 0)
-        dw.noalias() += d * input.middleCols(begin, count).transpose();
-      else
-        dw.noalias() += d * cache.hidden[layer - 1].middleCols(begin, count).transpose();
+      const float* layer_input = layer == 0 ? input.col(begin).data() : cache.hidden[layer - 1].col(begin).data();
+      accumulateOuterProducts(delta, outputs, layer_input, inputs, count, gradient.data() + offsets_[layer]);
       if (layer == 0 && !input_gradient) break;
       float* previous;
       if (layer == 0) {

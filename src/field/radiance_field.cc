@@ -1,12 +1,10 @@
 #include "aerial_lift/field/radiance_field.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "aerial_lift/core/error.h"
+#include "aerial_lift/field/column_blocks.h"
 #include "aerial_lift/field/spherical_harmonics.h"
 
 namespace aerial_lift {
@@ -74,8 +72,8 @@ void RadianceField::evaluateGeometry(const float* positions, std::size_t n, Geom
   grid_.forward(positions, n, out.encoded.data());
   density_.forward(out.encoded, out.features, cache);
   out.sigma.resize(n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const auto& range) {
-    for (std::size_t i = range.begin(); i < range.end(); ++i) out.sigma[i] = density(out.features(0, static_cast<Eigen::Index>(i)));
+  forEachColumnBlock(out.features.cols(), kColumnBlock, [&](Eigen::Index begin, Eigen::Index count) {
+    for (Eigen::Index i = begin; i < begin + count; ++i) out.sigma[static_cast<std::size_t>(i)] = density(out.features(0, i));
   });
 }
 
@@ -94,16 +92,16 @@ void RadianceField::evaluateColour(const Eigen::MatrixXf& features, const float*
   if (a > 0 && (appearance.rows() != a || (!shared && appearance.cols() != n)))
     throw Error("evaluateColour: appearance codes of the wrong shape");
   input.resize(g + kShValues + a, n);
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 4096), [&](const auto& range) {
-    for (Eigen::Index i = range.begin(); i < range.end(); ++i) {
+  forEachColumnBlock(n, kColumnBlock, [&](Eigen::Index begin, Eigen::Index count) {
+    for (Eigen::Index i = begin; i < begin + count; ++i) {
       input.col(i).head(g) = features.col(i);
       sphericalHarmonicsDegree4(directions + 3 * i, input.col(i).data() + g);
       if (a > 0) input.col(i).tail(a) = appearance.col(shared ? 0 : i);
     }
   });
   colour_.forward(input, rgb, cache);
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 8192), [&](const auto& range) {
-    auto block = rgb.middleCols(range.begin(), range.size()).array();
+  forEachColumnBlock(n, kColumnBlock, [&](Eigen::Index begin, Eigen::Index count) {
+    auto block = rgb.middleCols(begin, count).array();
     block = (1.0f + (-block).exp()).inverse();
   });
 }

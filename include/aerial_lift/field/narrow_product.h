@@ -22,4 +22,10 @@ enum class NarrowOutput {
 void narrowProduct(const float* a, int rows, int depth, const float* x, Eigen::Index count, float* y,
                    NarrowOutput output, const float* mask = nullptr);
 
+// The layer's weight gradient over a batch: W += D X^T for D (M x count, the output gradients) and X
+// (K x count, the layer's inputs), W M x K, all column-major. The batch is taken in chunks small
+// enough for L1, each chunk's D X^T added to W in tiles of 8-row panels by four columns held in
+// registers: no packing of X, which Eigen's general product does for every block.
+void accumulateOuterProducts(const float* d, int rows, const float* x, int depth, Eigen::Index count, float* w);
+
 }  // namespace aerial_lift

@@ -1,0 +1,60 @@
+// `bench train` on the tiny synthetic city, a few iterations: the reference and the default field,
+// the configuration overrides taking effect, the test-PSNR curve, and a missing --config file.
+// (It checks the benchmark runs and reports; the figures themselves are not tested.)
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "test_support.h"
+
+namespace aerial_lift {
+namespace {
+using testing::runAerialLift;
+
+nlohmann::json benchTrain(const std::vector<std::string>& extra) {
+  std::vector<std::string> arguments = {"--quiet",       "bench", "train", "--scene", testing::tinySyntheticScene(1).string(),
+                                        "--iters",       "4",     "--eval-every", "2", "--json"};
+  arguments.insert(arguments.end(), extra.begin(), extra.end());
+  const testing::CommandResult result = runAerialLift(arguments);
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  return result.exit_code == 0 ? nlohmann::json::parse(result.out) : nlohmann::json::object();
+}
+
+TEST(BenchTrain, ReportsTheReferenceConfigurationsCurveAndPhases) {
+  const nlohmann::json r = benchTrain({});
+  ASSERT_FALSE(r.empty());
+  EXPECT_EQ(r["configuration"], "reference");
+  EXPECT_EQ(r["iterations"], 4);
+  ASSERT_EQ(r["curve"].size(), 2u);
+  for (const auto& point : r["curve"]) {
+    EXPECT_TRUE(std::isfinite(point["test_psnr"].get<double>()));
+    EXPECT_GT(point["test_psnr"].get<double>(), 5.0);
+  }
+  EXPECT_GT(r["phases"]["samples"].get<double>(), 30000.0) << "2^16 samples per batch by default";
+}
+
+TEST(BenchTrain, TakesTheDefaultFieldAndTrainConfigOverrides) {
+  testing::TempDir dir;
+  const auto config = dir / "config.json";
+  std::ofstream(config) << R"({"geometry": {"training": {"samples_per_batch": 4096}}})";
+  const nlohmann::json r = benchTrain({"--appearance-codes", "--config", config.string()});
+  ASSERT_FALSE(r.empty());
+  EXPECT_EQ(r["configuration"], "default (appearance codes)");
+  EXPECT_LT(r["phases"]["samples"].get<double>(), 16000.0) << "the batch follows samples_per_batch";
+  EXPECT_TRUE(std::isfinite(r["final_test_psnr"].get<double>()));
+}
+
+TEST(BenchTrain, AMissingConfigFileIsAOneLineError) {
+  const testing::CommandResult result =
+      runAerialLift({"--quiet", "bench", "train", "--scene", testing::tinySyntheticScene(1).string(), "--config",
+                     "/nonexistent/config.json"});
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_NE(result.err.find("/nonexistent/config.json"), std::string::npos) << result.err;
+  EXPECT_EQ(testing::countLines(result.err), 1) << result.err;
+}
+
+}  // namespace
+}  // namespace aerial_lift
