@@ -12,10 +12,30 @@
 #include <immintrin.h>
 #endif
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
 
 namespace aerial_lift {
+
+nlohmann::json HashGridConfig::toJson() const {
+  return {{"otype", "HashGrid"},
+          {"n_levels", levels},
+          {"n_features_per_level", features_per_level},
+          {"log2_hashmap_size", log2_table_size},
+          {"base_resolution", coarsest_resolution},
+          {"finest_resolution", finest_resolution}};
+}
+
+HashGridConfig HashGridConfig::fromJson(const nlohmann::json& json, const HashGridConfig& defaults) {
+  HashGridConfig config = defaults;
+  config.levels = json.value("n_levels", config.levels);
+  config.features_per_level = json.value("n_features_per_level", config.features_per_level);
+  config.log2_table_size = json.value("log2_hashmap_size", config.log2_table_size);
+  config.coarsest_resolution = json.value("base_resolution", config.coarsest_resolution);
+  config.finest_resolution = json.value("finest_resolution", config.finest_resolution);
+  return config;
+}
 
 void SparseGridGradient::resize(std::size_t parameters, const std::vector<std::size_t>& level_offsets,
                                 int features) {

@@ -5,24 +5,13 @@
 namespace aerial_lift {
 
 nlohmann::json LabelFieldConfig::toJson() const {
-  return {{"encoding",
-           {{"otype", "HashGrid"},
-            {"n_levels", grid.levels},
-            {"n_features_per_level", grid.features_per_level},
-            {"log2_hashmap_size", grid.log2_table_size},
-            {"base_resolution", grid.coarsest_resolution},
-            {"finest_resolution", grid.finest_resolution}}},
+  return {{"encoding", grid.toJson()},
           {"network", {{"n_neurons", hidden}, {"n_hidden_layers", hidden_layers}, {"n_output_dims", outputs}}}};
 }
 
 LabelFieldConfig LabelFieldConfig::fromJson(const nlohmann::json& json) {
   LabelFieldConfig config;
-  const auto& e = json.at("encoding");
-  config.grid.levels = e.value("n_levels", config.grid.levels);
-  config.grid.features_per_level = e.value("n_features_per_level", config.grid.features_per_level);
-  config.grid.log2_table_size = e.value("log2_hashmap_size", config.grid.log2_table_size);
-  config.grid.coarsest_resolution = e.value("base_resolution", config.grid.coarsest_resolution);
-  config.grid.finest_resolution = e.value("finest_resolution", config.grid.finest_resolution);
+  config.grid = HashGridConfig::fromJson(json.at("encoding"), config.grid);
   const auto& n = json.at("network");
   config.hidden = n.value("n_neurons", config.hidden);
   config.hidden_layers = n.value("n_hidden_layers", config.hidden_layers);

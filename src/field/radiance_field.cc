@@ -10,13 +10,7 @@
 namespace aerial_lift {
 
 nlohmann::json RadianceFieldConfig::toJson() const {
-  return {{"encoding",
-           {{"otype", "HashGrid"},
-            {"n_levels", grid.levels},
-            {"n_features_per_level", grid.features_per_level},
-            {"log2_hashmap_size", grid.log2_table_size},
-            {"base_resolution", grid.coarsest_resolution},
-            {"finest_resolution", grid.finest_resolution}}},
+  return {{"encoding", grid.toJson()},
           {"density_network", {{"n_neurons", density_hidden}, {"n_hidden_layers", 1}, {"n_output_dims", geometry_features}}},
           {"colour_network", {{"n_neurons", colour_hidden}, {"n_hidden_layers", colour_hidden_layers}}},
           {"appearance", {{"n_dims", appearance_dims}, {"n_images", appearance_images}}}};
@@ -24,12 +18,7 @@ nlohmann::json RadianceFieldConfig::toJson() const {
 
 RadianceFieldConfig RadianceFieldConfig::fromJson(const nlohmann::json& json) {
   RadianceFieldConfig config;
-  const auto& e = json.at("encoding");
-  config.grid.levels = e.value("n_levels", config.grid.levels);
-  config.grid.features_per_level = e.value("n_features_per_level", config.grid.features_per_level);
-  config.grid.log2_table_size = e.value("log2_hashmap_size", config.grid.log2_table_size);
-  config.grid.coarsest_resolution = e.value("base_resolution", config.grid.coarsest_resolution);
-  config.grid.finest_resolution = e.value("finest_resolution", config.grid.finest_resolution);
+  config.grid = HashGridConfig::fromJson(json.at("encoding"), config.grid);
   config.density_hidden = json.at("density_network").value("n_neurons", config.density_hidden);
   config.geometry_features = json.at("density_network").value("n_output_dims", config.geometry_features);
   config.colour_hidden = json.at("colour_network").value("n_neurons", config.colour_hidden);

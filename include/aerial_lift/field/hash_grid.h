@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <nlohmann/json_fwd.hpp>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -23,6 +24,11 @@ struct HashGridConfig {
   int log2_table_size = 19;
   int coarsest_resolution = 16;  // along the longest axis of the box
   int finest_resolution = 2048;  // along the longest axis of the box
+
+  // As tiny-cuda-nn's "encoding" object ({"otype": "HashGrid", "n_levels", ...}); keys left out
+  // keep the values of `defaults`.
+  nlohmann::json toJson() const;
+  static HashGridConfig fromJson(const nlohmann::json& json, const HashGridConfig& defaults);
 };
 
 // Gradient of the grid's parameters, kept sparse: a bitmap per level marks the entries a batch
