@@ -110,7 +110,7 @@ nlohmann::json evaluateHeldOutViews(const Scene& scene, const TrainedFields& fie
     std::vector<Ray> sfm_rays;
     for (const SparseDepthSample& s : sfm) sfm_rays.push_back(pixelRay(*view, table, s.pixel, fields.box));
     RayOutputs at_points;
-    renderer.renderRays(sfm_rays, at_points);
+    renderer.renderRays(sfm_rays, at_points, {}, RenderContent::kGeometryOnly);
     for (std::size_t k = 0; k < sfm.size(); ++k)
       if (at_points.opacity[k] >= 0.5f)
         depth_errors.push_back(std::abs(at_points.t[k] * table.direction(sfm[k].pixel).z() - sfm[k].depth_z));

@@ -26,7 +26,7 @@ cv::Mat1f renderedDepth(const Run& run, const View& view, const FieldRenderer& r
     cv::Mat1f depth = readColmapDepthMap(path);
     if (depth.cols == view.width() && depth.rows == view.height()) return depth;
   }
-  cv::Mat1f depth = renderer.render(view).depth;
+  cv::Mat1f depth = renderer.render(view, RenderContent::kGeometryOnly).depth;
   writeRenderedDepth(run, view, depth);
   return depth;
 }

@@ -96,7 +96,7 @@ void fuseSemanticLabels(const Scene& scene, Run& run, const FusionOptions& optio
       std::vector<cv::Mat3b> images;
       for (std::size_t v = begin; v < end; ++v) {
         const View& view = views[v];
-        near.push_back({&view, &rays.get(*view.camera), renderer.render(view).depth});
+        near.push_back({&view, &rays.get(*view.camera), renderer.render(view, RenderContent::kGeometryOnly).depth});
         writeRenderedDepth(run, view, near.back().depth);
         rendering.advance();
         pinholes.push_back(pinholeOf(*view.camera, 2000000 + static_cast<std::uint32_t>(v)));

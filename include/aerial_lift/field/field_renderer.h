@@ -16,6 +16,11 @@ namespace aerial_lift {
 
 struct View;
 
+// What a render computes: everything the loaded fields give, or the geometry alone (expected
+// depth and opacity; no colour network, no label heads), for callers that need only depth.
+enum class RenderContent { kEverything, kGeometryOnly };
+
+// Per ray; rgb, label, confidence and instance are empty where the render did not compute them.
 struct RayOutputs {
   std::vector<Eigen::Vector3f> rgb;
   std::vector<float> t;          // expected distance along the ray (normalised by opacity)
@@ -26,7 +31,7 @@ struct RayOutputs {
 };
 
 struct RenderedView {
-  cv::Mat3b rgb;
+  cv::Mat3b rgb;         // empty for a geometry-only render
   cv::Mat1f depth;       // camera-frame z in metres; 0 where the ray hit nothing (opacity < 0.5)
   cv::Mat1f opacity;
   cv::Mat1b semantic;    // empty without a semantic field
@@ -40,9 +45,10 @@ class FieldRenderer {
 
   // `appearance`: the appearance code the colours are rendered with; empty: the mean of the
   // training photos' codes.
-  void renderRays(const std::vector<Ray>& rays, RayOutputs& out, const Eigen::VectorXf& appearance = {}) const;
+  void renderRays(const std::vector<Ray>& rays, RayOutputs& out, const Eigen::VectorXf& appearance = {},
+                  RenderContent content = RenderContent::kEverything) const;
   // A training photo with its own appearance code, any other view with the mean code.
-  RenderedView render(const View& view) const;
+  RenderedView render(const View& view, RenderContent content = RenderContent::kEverything) const;
 
  private:
   const TrainedFields& fields_;
