@@ -3,7 +3,7 @@
 // linear output (the caller applies its output activation). Batches are Eigen column-major
 // matrices (one column per sample); forward and backward split the batch into column blocks run in
 // parallel (TBB). Each layer of a block is a narrow product with its activation fused
-// (narrow_product.h); the weight gradients, long sums over the block's samples, are Eigen products.
+// (narrow_product.h), and so is each layer's weight gradient, a long sum over the block's samples.
 
 #include <Eigen/Core>
 #include <cstdint>

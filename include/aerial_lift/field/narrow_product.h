@@ -1,8 +1,8 @@
 #pragma once
-// One layer of the field's small networks on a batch: Y = op(A X) for a narrow matrix A (M x K,
-// at most a few dozen rows and columns, as the 64-wide layers) and a wide batch X (K x n, one
-// column per sample), all column-major. It is the CPU analogue of tiny-cuda-nn's fully fused MLP
-// layer: A stays in L1 cache, four samples at a time are multiplied in AVX2 registers without the
+// One layer of the field's small networks on a batch, and its weight gradient (below): Y = op(A X)
+// for a narrow matrix A (M x K, at most a few dozen rows and columns, as the 64-wide layers) and a
+// wide batch X (K x n, one column per sample), all column-major. It is the CPU analogue of
+// tiny-cuda-nn's fully fused MLP layer: A stays in L1 cache, four samples at a time are multiplied in AVX2 registers without the
 // packing a general matrix product does, and the activation (ReLU) or the ReLU's backward mask is
 // applied before the result leaves the registers. Written by hand because no packaged BLAS fuses
 // the activation and Eigen's general product packs X for every block (a tenth of a training step);
