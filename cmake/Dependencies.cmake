@@ -15,8 +15,9 @@ find_package(embree 3 CONFIG REQUIRED)
 find_package(exiv2 REQUIRED CONFIG)
 # OpenMesh's own config: CGAL ships a FindOpenMesh module that would shadow it.
 find_package(OpenMesh CONFIG REQUIRED)
-# PCL's config pulls VTK, which needs MPI's C bindings to be found first.
-find_package(MPI COMPONENTS C)
+# MPI spreads the blocks of a survey over processes (src/distributed); PCL's config pulls VTK,
+# which also needs MPI's C bindings to be found first.
+find_package(MPI REQUIRED COMPONENTS C)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search segmentation sample_consensus filters)
 find_package(CGAL REQUIRED)
 find_package(nanoflann REQUIRED)

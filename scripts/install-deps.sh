@@ -15,7 +15,7 @@ $SUDO apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config git ca-certificates \
   libpcl-dev libcgal-dev libgeographiclib-dev libopenmesh-dev libdraco-dev libeigen3-dev \
   libopencv-dev libtbb-dev libgdal-dev nlohmann-json3-dev libcli11-dev libembree-dev \
-  libnanoflann-dev libgtest-dev libgmock-dev libpq-dev libexiv2-dev \
+  libnanoflann-dev libgtest-dev libgmock-dev libpq-dev libexiv2-dev libopenmpi-dev openmpi-bin \
   colmap draco gdal-bin python3-gdal proj-bin libimage-exiftool-perl postgresql-15-postgis-3 chromium \
   fonts-dejavu-core
 # Node.js for the independent JavaScript readers (the machine's own Node.js if it has one).

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aerial_lift/core/error.h"
+#include "aerial_lift/core/json_file.h"
 #include "aerial_lift/scene/scene.h"
 
 namespace aerial_lift {
@@ -59,7 +60,8 @@ bool crosses(const PhotoRays& rays, const SceneBox& box) {
   return false;
 }
 
-// The grid's blocks (cores, margin-grown boxes) and the photos whose rays cross each box.
+// The grid's blocks (cores, margin-grown boxes) and the photos (training and held-out) whose rays
+// cross each box.
 BlockPlan cut(const SceneBox& field, int columns, int rows, double margin_option,
               const std::vector<const View*>& photos, const std::vector<PhotoRays>& rays) {
   BlockPlan plan;
@@ -84,7 +86,7 @@ BlockPlan cut(const SceneBox& field, int columns, int rows, double margin_option
       block.box.max[axis] = std::min(field.max[axis], block.core.max[axis] + plan.margin);
     }
     for (std::size_t p = 0; p < photos.size(); ++p)
-      if (crosses(rays[p], block.box)) block.photos.push_back(photos[p]->name);
+      if (crosses(rays[p], block.box)) (photos[p]->test ? block.test_photos : block.photos).push_back(photos[p]->name);
   });
   return plan;
 }
@@ -98,7 +100,8 @@ void validateBlockPlanOptions(const BlockPlanOptions& options) {
 
 BlockPlan planBlocks(const Scene& scene, const SceneBox& field_box, const BlockPlanOptions& options) {
   validateBlockPlanOptions(options);
-  const std::vector<const View*> photos = scene.trainViews();
+  std::vector<const View*> photos;
+  for (const View& view : scene.views()) photos.push_back(&view);
   std::vector<PhotoRays> rays(photos.size());
   tbb::parallel_for(std::size_t(0), photos.size(), [&](std::size_t p) { rays[p] = photoRays(*photos[p], field_box); });
 
@@ -111,6 +114,7 @@ BlockPlan planBlocks(const Scene& scene, const SceneBox& field_box, const BlockP
                 std::to_string(extent.y()) + " m would be more than " + std::to_string(kMostBlocks));
   int columns = static_cast<int>(cells(extent.x())), rows = static_cast<int>(cells(extent.y()));
   BlockPlan plan = cut(field_box, columns, rows, options.margin, photos, rays);
+  plan.options = options;
   auto crowded = [&](const BlockPlan& p) {
     std::vector<int> over;
     for (const Block& block : p.blocks)
@@ -129,8 +133,23 @@ BlockPlan planBlocks(const Scene& scene, const SceneBox& field_box, const BlockP
     }
     columns = next_columns, rows = next_rows;
     plan = cut(field_box, columns, rows, options.margin, photos, rays);
+    plan.options = options;
   }
   return plan;
+}
+
+int BlockPlan::coreBlockAt(double x, double y) const {
+  if (!(x >= field_box.min.x() && x <= field_box.max.x() && y >= field_box.min.y() && y <= field_box.max.y())) return -1;
+  const Eigen::Vector3d extent = field_box.extent();
+  int column = std::min(columns - 1, static_cast<int>((x - field_box.min.x()) / (extent.x() / columns)));
+  int row = std::min(rows - 1, static_cast<int>((y - field_box.min.y()) / (extent.y() / rows)));
+  // The division may land one cell off next to a boundary; the cores' own bounds decide.
+  const auto& core = [&](int c, int r) -> const SceneBox& { return blocks[std::size_t(r) * columns + c].core; };
+  while (column > 0 && x < core(column, row).min.x()) --column;
+  while (column + 1 < columns && x >= core(column, row).max.x()) ++column;
+  while (row > 0 && y < core(column, row).min.y()) --row;
+  while (row + 1 < rows && y >= core(column, row).max.y()) ++row;
+  return row * columns + column;
 }
 
 nlohmann::json BlockPlan::toJson() const {
@@ -141,8 +160,10 @@ nlohmann::json BlockPlan::toJson() const {
                     {"row", block.row},
                     {"core", block.core.toJson()},
                     {"box", block.box.toJson()},
-                    {"photos", block.photos}});
+                    {"photos", block.photos},
+                    {"test_photos", block.test_photos}});
   return {{"format", 1},
+          {"options", {{"block_size_m", options.block_size}, {"max_photos", options.max_photos}, {"margin_m", options.margin}}},
           {"field_box", field_box.toJson()},
           {"columns", columns},
           {"rows", rows},
@@ -153,6 +174,10 @@ nlohmann::json BlockPlan::toJson() const {
 
 BlockPlan BlockPlan::fromJson(const nlohmann::json& json) {
   BlockPlan plan;
+  const nlohmann::json& options = json.at("options");
+  plan.options.block_size = options.at("block_size_m").get<double>();
+  plan.options.max_photos = options.at("max_photos").get<int>();
+  plan.options.margin = options.at("margin_m").get<double>();
   plan.field_box = SceneBox::fromJson(json.at("field_box"));
   plan.columns = json.at("columns").get<int>();
   plan.rows = json.at("rows").get<int>();
@@ -166,11 +191,21 @@ BlockPlan BlockPlan::fromJson(const nlohmann::json& json) {
     block.core = SceneBox::fromJson(b.at("core"));
     block.box = SceneBox::fromJson(b.at("box"));
     block.photos = b.at("photos").get<std::vector<std::string>>();
+    block.test_photos = b.value("test_photos", std::vector<std::string>{});
     plan.blocks.push_back(std::move(block));
   }
   return plan;
 }
 
 std::filesystem::path blockPlanPath(const std::filesystem::path& run_folder) { return run_folder / "blocks.json"; }
+
+BlockPlan readBlockPlan(const std::filesystem::path& file) {
+  const nlohmann::json json = readJsonFile(file);
+  try {
+    return BlockPlan::fromJson(json);
+  } catch (const nlohmann::json::exception& e) {
+    throw fileError(file, std::string("malformed block plan: ") + e.what());
+  }
+}
 
 }  // namespace aerial_lift

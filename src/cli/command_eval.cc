@@ -1,21 +1,25 @@
-// aerial_lift eval SCENE [--run RUN] [--json]: the paper's metrics against a synthetic scene's
-// ground truth, for the raw labels and for what the run has produced so far.
+// aerial_lift eval SCENE [--run RUN] [--seams BLOCKS.json] [--json]: the paper's metrics against a
+// synthetic scene's ground truth, for the raw labels and for what the run has produced so far.
 
 #include <cmath>
 #include <iostream>
+#include <filesystem>
 #include <memory>
+#include <optional>
 
-#include "aerial_lift/eval/scene_evaluation.h"
+#include "aerial_lift/blocks/block_plan.h"
 #include "aerial_lift/core/json_file.h"
+#include "aerial_lift/eval/scene_evaluation.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/scene/scene.h"
 #include "command.h"
 
 namespace aerial_lift::cli {
 namespace {
+namespace fs = std::filesystem;
 
 struct EvalOptions {
-  std::string scene, run;
+  std::string scene, run, seams;
   bool json = false;
 };
 
@@ -77,6 +81,12 @@ void printText(const nlohmann::json& r) {
     std::printf("labelled dense points (query)\n");
     printSemantic("3-D semantic", r["points"]["semantic"]);
     printPanoptic("3-D building instances", r["points"]["building_pq"]);
+    if (r["points"].contains("seams")) {
+      const auto& seams = r["points"]["seams"];
+      std::printf("  %-34s %d of %d split into two ids or more (elsewhere: %d of %d)\n", "true buildings across seams",
+                  seams["split_across_seams"].get<int>(), seams["true_buildings_across_seams"].get<int>(),
+                  seams["split_elsewhere"].get<int>(), seams["true_buildings_elsewhere"].get<int>());
+    }
   }
   if (r.contains("buildings")) {
     const auto& b = r["buildings"];
@@ -97,12 +107,17 @@ void setupEval(CLI::App& app, const GlobalOptions&) {
   CLI::App* command = app.add_subcommand("eval", "Metrics against a synthetic scene's ground truth");
   command->add_option("scene", o->scene, "Scene folder (with gt/)")->required();
   command->add_option("--run", o->run, "Run folder (without: the raw labels only)");
+  command->add_option("--seams", o->seams,
+                      "A block plan (blocks.json) whose seams the labelled points are checked along (default: the run's own, if planned in blocks)");
   command->add_flag("--json", o->json, "Print JSON");
   command->callback([o] {
     const Scene scene = Scene::open(o->scene, {false});
     std::unique_ptr<Run> run;
     if (!o->run.empty()) run = std::make_unique<Run>(Run::open(o->run));
-    const nlohmann::json result = evaluateScene(scene, run.get());
+    std::optional<BlockPlan> seams;
+    const fs::path plan_path = !o->seams.empty() ? fs::path(o->seams) : run ? blockPlanPath(run->folder()) : fs::path();
+    if (!plan_path.empty() && (!o->seams.empty() || fs::exists(plan_path))) seams = readBlockPlan(plan_path);
+    const nlohmann::json result = evaluateScene(scene, run.get(), seams ? &*seams : nullptr);
     if (run) writeJsonFile(run->evalPath(), result);  // the report shows these figures
     if (o->json)
       std::cout << result.dump(2) << "\n";

@@ -4,5 +4,5 @@ aerial_lift_library(aerial_lift_eval
   DEPENDS aerial_lift_core aerial_lift_geometry aerial_lift_geo nlohmann_json::nlohmann_json opencv_core opencv_imgproc Eigen3::Eigen TBB::tbb)
 # ... and the evaluation of a scene and its run against the synthetic ground truth (`eval`).
 aerial_lift_library(aerial_lift_scene_eval
-  SOURCES scene_evaluation.cc
-  DEPENDS aerial_lift_eval aerial_lift_field aerial_lift_lift aerial_lift_analytics aerial_lift_scene aerial_lift_pointcloud)
+  SOURCES scene_evaluation.cc seam_splits.cc
+  DEPENDS aerial_lift_eval aerial_lift_blocks aerial_lift_field aerial_lift_lift aerial_lift_analytics aerial_lift_scene aerial_lift_pointcloud)

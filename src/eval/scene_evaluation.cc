@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "aerial_lift/analytics/inventory_io.h"
 #include "aerial_lift/core/error.h"
@@ -15,6 +16,7 @@
 #include "aerial_lift/eval/confusion_matrix.h"
 #include "aerial_lift/eval/image_metrics.h"
 #include "aerial_lift/eval/panoptic_quality.h"
+#include "aerial_lift/eval/seam_splits.h"
 #include "aerial_lift/eval/true_buildings.h"
 #include "aerial_lift/field/field_renderer.h"
 #include "aerial_lift/field/run.h"
@@ -233,7 +235,7 @@ struct PointEvaluation {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> matches;
 };
 
-PointEvaluation evaluatePoints(const Scene& scene, const fs::path& labelled_path) {
+PointEvaluation evaluatePoints(const Scene& scene, const fs::path& labelled_path, const BlockPlan* seams) {
   const fs::path truth_path = scene.root() / "gt" / "points.ply";
   PlyReader labelled(labelled_path), truth(truth_path);
   if (labelled.count() != truth.count())
@@ -243,6 +245,8 @@ PointEvaluation evaluatePoints(const Scene& scene, const fs::path& labelled_path
   ConfusionMatrix semantic(classes.count());
   SegmentOverlap buildings(TrueZero::background);
   std::vector<std::uint32_t> predicted_ids, true_ids;
+  std::optional<SeamSplitCounter> seam_splits;
+  if (seams) seam_splits.emplace(*seams);
   PointChunk p, t;
   Progress progress("eval points", labelled.count(), "points");
   while (labelled.read(1 << 18, p)) {
@@ -253,12 +257,16 @@ PointEvaluation evaluatePoints(const Scene& scene, const fs::path& labelled_path
       if (t.classes[i] == classes.unlabelled()) continue;
       predicted_ids.push_back(p.building_ids[i]);
       true_ids.push_back(t.building_ids[i]);
+      if (seam_splits && t.building_ids[i] != 0)
+        seam_splits->add(p.positions[i].x(), p.positions[i].y(), t.building_ids[i], p.building_ids[i]);
     }
     progress.advance(p.size());
   }
   buildings.add(predicted_ids.data(), true_ids.data(), predicted_ids.size());
-  return {{{"semantic", semanticFigures(semantic, classes)}, {"building_pq", panopticFigures(buildings)}},
-          matchByOverlap(predicted_ids, true_ids)};
+  PointEvaluation evaluation{{{"semantic", semanticFigures(semantic, classes)}, {"building_pq", panopticFigures(buildings)}},
+                             matchByOverlap(predicted_ids, true_ids)};
+  if (seam_splits) evaluation.figures["seams"] = seam_splits->figures();
+  return evaluation;
 }
 
 BuildingFacts factsOf(const Building& b) {
@@ -307,7 +315,7 @@ nlohmann::json evaluateBuildings(const Scene& scene, const BuildingInventory& in
 
 }  // namespace
 
-nlohmann::json evaluateScene(const Scene& scene, const Run* run) {
+nlohmann::json evaluateScene(const Scene& scene, const Run* run, const BlockPlan* seams) {
   if (!fs::is_directory(scene.root() / "gt"))
     throw fileError(scene.root() / "gt", "not found: eval needs the ground truth of a synthetic scene");
   nlohmann::json out = {{"scene", scene.root().string()}};
@@ -334,7 +342,7 @@ nlohmann::json evaluateScene(const Scene& scene, const Run* run) {
   if (run->stageDone("geometry")) out["fields"] = evaluateFields(scene, *run);
   const fs::path labelled = labelledPointsPath(*run);
   if (fs::exists(labelled) && fs::exists(scene.root() / "gt" / "points.ply")) {
-    PointEvaluation points = evaluatePoints(scene, labelled);
+    PointEvaluation points = evaluatePoints(scene, labelled, seams);
     out["points"] = std::move(points.figures);
     if (fs::exists(run->inventoryPath()))
       out["buildings"] = evaluateBuildings(scene, readInventory(run->inventoryPath()), points.matches);

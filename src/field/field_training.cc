@@ -143,6 +143,7 @@ void trainGeometryStage(const Scene& scene, Run& run, const TrainOptions& option
   auto occupancy = makeOccupancyGrid(record, run.box());
   TrainingPixelsOptions pixel_options;
   pixel_options.depth = config.depth_prior;
+  if (run.clipsPixelsToBox()) pixel_options.region = run.box();
   const TrainingPixels pixels(scene, scene.trainViews(), pixel_options);
   GeometryTrainer trainer(pixels, run.box(), *field, *occupancy, config, run.seed());
   resume(run, "geometry", trainer);
@@ -157,7 +158,8 @@ void trainGeometryStage(const Scene& scene, Run& run, const TrainOptions& option
 
 // Quality where there is no ground truth: the held-out photos, into the geometry stage's record.
 void evaluateGeometry(const Scene& scene, Run& run) {
-  const nlohmann::json held_out = evaluateHeldOutViews(scene, TrainedFields::load(run));
+  const nlohmann::json held_out = evaluateHeldOutViews(
+      scene, TrainedFields::load(run), run.clipsPixelsToBox() ? std::optional<SceneBox>(run.box()) : std::nullopt);
   if (held_out.empty()) return;
   run.stage("geometry")["held_out"] = held_out;
   run.save();
@@ -213,6 +215,7 @@ void trainSemantic(const Scene& scene, Run& run, const TrainOptions& options) {
   auto head = makeLabelField(record, *geometry.radiance, run.box(), run.seed() + 10);
   TrainingPixelsOptions pixel_options;
   pixel_options.depth = false;
+  if (run.clipsPixelsToBox()) pixel_options.region = run.box();
   pixel_options.semantic = semanticSource(scene, run, record.at("labels").get<std::string>());
   const TrainingPixels pixels(scene, scene.trainViews(), pixel_options);
   SemanticTrainer trainer(pixels, run.box(), *geometry.radiance, *geometry.occupancy, geometry.marching, *head, config,

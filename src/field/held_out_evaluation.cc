@@ -10,6 +10,7 @@
 #include "aerial_lift/core/quantile.h"
 #include "aerial_lift/field/appearance_fitting.h"
 #include "aerial_lift/field/field_renderer.h"
+#include "aerial_lift/field/pixel_region.h"
 #include "aerial_lift/scene/scene.h"
 #include "aerial_lift/scene/sparse_depth.h"
 
@@ -52,7 +53,7 @@ Eigen::VectorXf nearestTrainingCode(const Scene& scene, const TrainedFields& fie
 
 }  // namespace
 
-nlohmann::json evaluateHeldOutViews(const Scene& scene, const TrainedFields& fields) {
+nlohmann::json evaluateHeldOutViews(const Scene& scene, const TrainedFields& fields, const std::optional<SceneBox>& region) {
   const std::vector<const View*> views = scene.testViews();
   if (views.empty()) return nlohmann::json::object();
   const FieldRenderer renderer(fields);
@@ -61,14 +62,19 @@ nlohmann::json evaluateHeldOutViews(const Scene& scene, const TrainedFields& fie
   std::mt19937_64 random(7);
   double psnr_all = 0, psnr_right_mean = 0, psnr_right_fitted = 0, psnr_nearest = 0;
   std::vector<double> depth_errors;
+  std::size_t evaluated = 0;
   Progress progress("held-out views", views.size(), "views");
   for (const View* view : views) {
+    progress.advance();
     const cv::Mat3b image = scene.loadImage(*view);
     const CameraRays& table = cache.get(*view->camera);
     const int width = view->width(), height = view->height();
+    const cv::Mat1b in_region = region ? pixelsInRegion(scene, *view, *region) : cv::Mat1b();
+    const auto counts = [&](int pixel) { return in_region.empty() || in_region(pixel / width, pixel % width) != 0; };
     std::vector<int> chosen;  // the evaluated pixels
     for (int r = kStride / 2; r < height; r += kStride)
-      for (int c = kStride / 2; c < width; c += kStride) chosen.push_back(r * width + c);
+      for (int c = kStride / 2; c < width; c += kStride)
+        if (counts(r * width + c)) chosen.push_back(r * width + c);
     std::vector<Ray> rays(chosen.size());
     for (std::size_t k = 0; k < chosen.size(); ++k) rays[k] = pixelRay(*view, table, chosen[k], fields.box);
     RayOutputs out;
@@ -82,6 +88,8 @@ nlohmann::json evaluateHeldOutViews(const Scene& scene, const TrainedFields& fie
       if (chosen[k] % width >= width / 2) right += e, ++right_pixels, right_half.push_back(k);
       else left.push_back(k);
     }
+    if (right_half.empty() || left.empty()) continue;  // the region misses a half of this photo
+    ++evaluated;
     psnr_all += psnr(all, 3 * chosen.size());
     psnr_right_mean += psnr(right, 3 * right_pixels);
     if (codes) {
@@ -112,13 +120,13 @@ nlohmann::json evaluateHeldOutViews(const Scene& scene, const TrainedFields& fie
     RayOutputs at_points;
     renderer.renderRays(sfm_rays, at_points, {}, RenderContent::kGeometryOnly);
     for (std::size_t k = 0; k < sfm.size(); ++k)
-      if (at_points.opacity[k] >= 0.5f)
+      if (at_points.opacity[k] >= 0.5f && counts(sfm[k].pixel))
         depth_errors.push_back(std::abs(at_points.t[k] * table.direction(sfm[k].pixel).z() - sfm[k].depth_z));
-    progress.advance();
   }
   progress.finish();
-  const double n = static_cast<double>(views.size());
-  return {{"views", views.size()},
+  if (evaluated == 0) return nlohmann::json::object();
+  const double n = static_cast<double>(evaluated);
+  return {{"views", evaluated},
           {"psnr_mean_code", psnr_all / n},
           {"psnr_right_half_mean_code", psnr_right_mean / n},
           {"psnr_right_half_fitted_code", codes ? nlohmann::json(psnr_right_fitted / n) : nlohmann::json(nullptr)},

@@ -4,6 +4,7 @@
 
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/image_io.h"
+#include "aerial_lift/field/pixel_region.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/scene/scene.h"
 
@@ -20,9 +21,7 @@ cv::Mat readSized(const fs::path& path, const View& view, int depth) {
   return labels;
 }
 
-}  // namespace
-
-SemanticSource semanticSource(const Scene& scene, const Run& run, const std::string& kind) {
+SemanticSource semanticFiles(const Scene& scene, const Run& run, const std::string& kind) {
   if (kind == "raw")
     return [&scene](const View& view) {
       const cv::Mat1b labels = scene.loadSemantic(view);
@@ -39,6 +38,18 @@ SemanticSource semanticSource(const Scene& scene, const Run& run, const std::str
     return [folder](const View& view) { return cv::Mat1b(readSized(folder / (view.stem + ".png"), view, CV_8U)); };
   }
   throw Error("unknown semantic labels \"" + kind + "\" (use raw, fused or gt)");
+}
+
+}  // namespace
+
+SemanticSource semanticSource(const Scene& scene, const Run& run, const std::string& kind) {
+  SemanticSource files = semanticFiles(scene, run, kind);
+  if (!run.clipsPixelsToBox()) return files;
+  return [files, &scene, box = run.box()](const View& view) {
+    cv::Mat1b labels = files(view).clone();
+    labels.setTo(0, pixelsInRegion(scene, view, box) == 0);
+    return labels;
+  };
 }
 
 InstanceLabels instanceLabels(const Scene& scene, const Run& run, const std::string& kind,

@@ -16,19 +16,33 @@ Run Run::openOrCreate(const fs::path& folder, const Scene& scene, std::uint64_t 
                                                fs::weakly_canonical(scene.root()).string());
     return run;
   }
+  Run run = create(folder, scene, seed, SceneBox::fromScene(scene));
+  run.save();
+  return run;
+}
+
+Run Run::openOrCreateBlock(const fs::path& folder, const Scene& scene, std::uint64_t seed, const SceneBox& box,
+                           const nlohmann::json& block) {
+  if (fs::exists(folder / "run.json")) return openOrCreate(folder, scene, seed);
+  Run run = create(folder, scene, seed, box);
+  run.json_["block"] = block;
+  run.save();
+  return run;
+}
+
+Run Run::create(const fs::path& folder, const Scene& scene, std::uint64_t seed, const SceneBox& box) {
   std::error_code ec;
   fs::create_directories(folder / "checkpoints", ec);
   fs::create_directories(folder / "labels", ec);
   if (ec) throw fileError(folder, "cannot be created: " + ec.message());
   Run run;
   run.folder_ = folder;
-  run.box_ = SceneBox::fromScene(scene);
+  run.box_ = box;
   run.json_ = {{"format", "aerial_lift run 1"},
                {"scene", fs::absolute(scene.root()).lexically_normal().string()},
                {"seed", seed},
                {"box", run.box_.toJson()},
                {"stages", nlohmann::json::object()}};
-  run.save();
   return run;
 }
 
@@ -75,6 +89,11 @@ fs::path Run::sceneFolder() const {
   if (!hasScene())
     throw fileError(folder_ / "run.json", "this run was made from point files (analyse --points), not from a scene");
   return json_.at("scene").get<std::string>();
+}
+
+bool Run::clipsPixelsToBox() const {
+  const auto block = json_.find("block");
+  return block != json_.end() && block->value("clip_pixels", false);
 }
 
 const nlohmann::json& Run::record(const std::string& key) const {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "aerial_lift/core/progress.h"
+#include "aerial_lift/field/pixel_region.h"
 #include "aerial_lift/scene/scene.h"
 #include "aerial_lift/scene/sparse_depth.h"
 
@@ -61,6 +62,9 @@ TrainingPixels::TrainingPixels(const Scene& scene, const std::vector<const View*
     if (options.depth && options.sparse_depth && depth.empty()) sparse = sparseDepthSamples(scene, view);
     const cv::Mat1f guide = sparse.empty() ? depth : sparseDepthGuide(sparse, view.width(), view.height());
     if (!depth.empty()) ++mvs_views[index];
+    const cv::Mat1b in_region = !options.region ? cv::Mat1b()
+                                : options.depth ? pixelsInRegion(view, *view_rays_[index], guide, *options.region)
+                                                : pixelsInRegion(scene, view, *options.region);
     auto& out = per_view[index];
     const int n = view.width() * view.height();
     out.reserve(n / stride + 1 + sparse.size());
@@ -82,14 +86,18 @@ TrainingPixels::TrainingPixels(const Scene& scene, const std::vector<const View*
       pixel.depth_weight = sample.weight;
       return pixel;
     };
+    const auto keep = [&](const Pixel& pixel) {
+      const int p = static_cast<int>(pixel.pixel);
+      if (in_region.empty() || in_region(p / view.width(), p % view.width()) != 0) out.push_back(pixel);
+    };
     std::size_t next = 0;
     for (int p = static_cast<int>(index % stride); p < n; p += stride) {
       for (; next < sparse.size() && sparse[next].pixel < p; ++next)
-        out.push_back(withSparse(pixelAt(sparse[next].pixel), sparse[next]));
-      if (next < sparse.size() && sparse[next].pixel == p) out.push_back(withSparse(pixelAt(p), sparse[next++]));
-      else out.push_back(pixelAt(p));
+        keep(withSparse(pixelAt(sparse[next].pixel), sparse[next]));
+      if (next < sparse.size() && sparse[next].pixel == p) keep(withSparse(pixelAt(p), sparse[next++]));
+      else keep(pixelAt(p));
     }
-    for (; next < sparse.size(); ++next) out.push_back(withSparse(pixelAt(sparse[next].pixel), sparse[next]));
+    for (; next < sparse.size(); ++next) keep(withSparse(pixelAt(sparse[next].pixel), sparse[next]));
     progress.advance();
   });
   for (auto& v : per_view) {

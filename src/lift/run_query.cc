@@ -36,6 +36,13 @@ QueryStatistics queryRun(const Scene& scene, Run& run, const std::string& points
   auto source = openCloud(scene, source_name);
   QueryStatistics statistics;
   PointChunk labelled = queryPoints(fields, scene.trainViews(), *source, statistics);
+  writeQueryResult(scene, run, labelled, statistics, source_name, cleanup_options);
+  return statistics;
+}
+
+void writeQueryResult(const Scene& scene, Run& run, PointChunk& labelled, const QueryStatistics& statistics,
+                      const std::string& source_name, const BuildingCleanupOptions& cleanup_options,
+                      const nlohmann::json& extra) {
   // Building ids: the official footprints' where the run has them, else the field's, cleaned.
   BuildingCleanupStatistics cleanup;
   if (const auto footprints = recordedFootprints(run)) {
@@ -43,7 +50,7 @@ QueryStatistics queryRun(const Scene& scene, Run& run, const std::string& points
         applyFootprints(*footprints, runCoverage(run), {scene.georeference(), scene.classes()}, labelled);
     for (std::size_t count : applied.assignment.points_per_footprint) cleanup.buildings += count > 0;
   } else {
-    cleanup = cleanBuildingIds(labelled, fields.building_class, cleanup_options);
+    cleanup = cleanBuildingIds(labelled, scene.classes().building(), cleanup_options);
   }
   writeLabelledPoints(labelledPointsPath(run), labelled);
   Progress::message("query", std::to_string(statistics.labelled) + " of " + std::to_string(statistics.points) +
@@ -52,19 +59,20 @@ QueryStatistics queryRun(const Scene& scene, Run& run, const std::string& points
                                  std::to_string(cleanup.buildings) + " buildings; " +
                                  std::to_string(statistics.points / std::max(1e-9, statistics.seconds)) +
                                  " points/s");
-  run.stage("query") = {{"status", "done"},
-                        {"points", statistics.points},
-                        {"labelled", statistics.labelled},
-                        {"unseen", statistics.unseen},
-                        {"off_surface", statistics.off_surface},
-                        {"buildings", cleanup.buildings},
-                        {"pieces_split_off", cleanup.pieces_split_off},
-                        {"fragments_attached", cleanup.fragments_attached},
-                        {"fragments_dropped", cleanup.fragments_dropped},
-                        {"source", source_name},
-                        {"seconds", statistics.seconds}};
+  nlohmann::json record = {{"status", "done"},
+                           {"points", statistics.points},
+                           {"labelled", statistics.labelled},
+                           {"unseen", statistics.unseen},
+                           {"off_surface", statistics.off_surface},
+                           {"buildings", cleanup.buildings},
+                           {"pieces_split_off", cleanup.pieces_split_off},
+                           {"fragments_attached", cleanup.fragments_attached},
+                           {"fragments_dropped", cleanup.fragments_dropped},
+                           {"source", source_name},
+                           {"seconds", statistics.seconds}};
+  record.update(extra);
+  run.stage("query") = record;
   run.save();
-  return statistics;
 }
 
 std::uint64_t writeUnlabelledCloud(const Scene& scene, Run& run) {

@@ -1,6 +1,7 @@
 #include "aerial_lift/scene/scene.h"
 
 #include <algorithm>
+#include <unordered_set>
 
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/image_io.h"
@@ -158,6 +159,19 @@ const View* Scene::findView(const std::string& name) const {
   for (const View& v : views_)
     if (v.name == name) return &v;
   return nullptr;
+}
+
+Scene Scene::withViews(const std::vector<std::string>& names) const {
+  std::unordered_set<std::string> wanted(names.begin(), names.end());
+  Scene subset = *this;
+  subset.views_.clear();
+  for (const View& v : views_) {
+    if (wanted.erase(v.name) == 0) continue;
+    subset.views_.push_back(v);
+    subset.views_.back().index = subset.views_.size() - 1;
+  }
+  if (!wanted.empty()) throw fileError(root_ / "sparse", "has no image named " + *wanted.begin());
+  return subset;
 }
 
 double Scene::metresPerModelUnit() const { return georeference_->modelToEnuTransform().scale; }

@@ -6,7 +6,8 @@
 //                (each mask an instance, restricted to the pixels the raw labels call building)
 //   fields       PSNR, SSIM, depth error of the rendered test views; 2-D mIoU of the semantic
 //                field; PQ^scene of the instance field
-//   points       3-D mIoU over the dense points and per-point building PQ (after `query`)
+//   points       3-D mIoU over the dense points and per-point building PQ (after `query`); with
+//                a block plan, the true buildings its seams cross and how many are split (seam_splits.h)
 //   buildings    footprint IoU, height and area errors of the inventory (after `analyse`)
 // Everything is computed over the test views (and, for raw labels, also over all views).
 
@@ -16,8 +17,10 @@ namespace aerial_lift {
 
 class Scene;
 class Run;
+struct BlockPlan;
 
 // `run` may be null (raw labels only). Sections whose inputs do not exist yet are left out.
-nlohmann::json evaluateScene(const Scene& scene, const Run* run);
+// `seams`: the block plan whose seams the points section checks (null: none).
+nlohmann::json evaluateScene(const Scene& scene, const Run* run, const BlockPlan* seams = nullptr);
 
 }  // namespace aerial_lift

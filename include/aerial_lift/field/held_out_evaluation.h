@@ -10,6 +10,9 @@
 // prior; with it, the same points (seen from training photos too) supervised the depth.
 
 #include <nlohmann/json.hpp>
+#include <optional>
+
+#include "aerial_lift/field/scene_box.h"
 
 namespace aerial_lift {
 
@@ -18,7 +21,10 @@ struct TrainedFields;
 
 // {"views", "psnr_mean_code", "psnr_right_half_mean_code", "psnr_right_half_fitted_code",
 // "psnr_nearest_code" (both null without appearance codes), "sfm_depth_points", "sfm_depth_error_median_m",
-// "sfm_depth_error_p90_m"}; an empty object when the scene has no test views.
-nlohmann::json evaluateHeldOutViews(const Scene& scene, const TrainedFields& fields);
+// "sfm_depth_error_p90_m"}; an empty object when the scene has no test views. With `region` (a
+// block's box) only the pixels whose surface lies in it count (pixel_region.h), and only the
+// photos with such pixels in both halves.
+nlohmann::json evaluateHeldOutViews(const Scene& scene, const TrainedFields& fields,
+                                    const std::optional<SceneBox>& region = std::nullopt);
 
 }  // namespace aerial_lift

@@ -4,6 +4,8 @@
 // "sam" (the scene's SAM masks), the name of a RUN/labels folder written by instance grouping
 // (e.g. "groups"; ids local to each view, like SAM's) or "gt" (gt/instance, ids consistent across
 // views); except for gt, supervision is restricted to the pixels the semantic labels call building.
+// In the run of a block of several (Run::clipsPixelsToBox), the semantic labels are 0 (unlabelled)
+// outside the block's share of each photo (pixel_region.h), and so the instance labels are too.
 
 #include <functional>
 #include <opencv2/core.hpp>

@@ -31,6 +31,10 @@ class Run {
  public:
   // Opens RUN, or creates it for `scene` (computing the field box) when it does not exist yet.
   static Run openOrCreate(const std::filesystem::path& folder, const Scene& scene, std::uint64_t seed);
+  // Opens RUN, or creates it, as the run of one block of a survey in blocks (blocks/block_run.h):
+  // its field box is `box`, and `block` (id, clip_pixels) is recorded with it.
+  static Run openOrCreateBlock(const std::filesystem::path& folder, const Scene& scene, std::uint64_t seed,
+                               const SceneBox& box, const nlohmann::json& block);
   // Opens RUN as a run from point files, or creates it; records `source` (the files, CRS, ...).
   // Error when RUN is a run of a scene.
   static Run openOrCreateForPoints(const std::filesystem::path& folder, const nlohmann::json& source);
@@ -47,6 +51,9 @@ class Run {
   const nlohmann::json& record(const std::string& key) const;
   void setRecord(const std::string& key, nlohmann::json value);
   std::uint64_t seed() const { return json_.value("seed", std::uint64_t{1}); }
+  // Whether the fields train only on pixels whose surface lies in the box (a block of several: the
+  // rest of each photo is other blocks' work).
+  bool clipsPixelsToBox() const;
 
   // The record of a stage ("geometry", "semantic", "instance"); created empty on first use.
   nlohmann::json& stage(const std::string& name);
@@ -68,6 +75,9 @@ class Run {
   std::filesystem::path folder_;
   nlohmann::json json_;
   SceneBox box_;
+
+  // A new run folder and record (not saved yet).
+  static Run create(const std::filesystem::path& folder, const Scene& scene, std::uint64_t seed, const SceneBox& box);
 };
 
 }  // namespace aerial_lift

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <random>
 #include <unordered_map>
 #include <vector>
@@ -61,6 +62,8 @@ struct TrainingPixelsOptions {
   // Semantic labels per view (class ids, 0 = unlabelled); empty function = no labels.
   std::function<cv::Mat1b(const View&)> semantic;
   std::size_t memory_budget_bytes = std::size_t(4) << 30;
+  // A block's box (pixel_region.h): only the pixels whose surface lies in it are kept; empty: all.
+  std::optional<SceneBox> region;
 };
 
 class TrainingPixels {

@@ -70,6 +70,9 @@ class Scene {
   std::vector<const View*> trainViews() const;
   std::vector<const View*> testViews() const;
   const View* findView(const std::string& name) const;
+  // The same scene with only the named views (a block's photos: training and held-out ones keep
+  // their split), renumbered in the scene's order; unknown names are an Error.
+  Scene withViews(const std::vector<std::string>& names) const;
   const ClassTable& classes() const { return classes_; }
   const Split& split() const { return split_; }
   const Georeference& georeference() const { return *georeference_; }
