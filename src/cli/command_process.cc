@@ -194,6 +194,8 @@ void processBlock(const Scene& scene, const Run& run, const BlockPlan& plan, con
                               " photos, " + blockStatus(run, block.id).text);
   const Scene block_scene = blockScene(scene, block);
   Run block_run = openBlockRun(run, block_scene, plan, block);
+  block_run.setRecord("failure", nullptr);  // a failure of an earlier run is history once the block runs again
+  block_run.save();
   StageClock clock(name);
   runFieldStages(block_scene, block_run, stages, clock);
   queryBlock(block_scene, block_run, block);

@@ -2,7 +2,8 @@
 // runs are identical to the bit): `process --block-size` trains, labels and joins 2 x 2 blocks; the
 // same survey on `mpirun -np 2` (both ranks working) and as per-block commands followed by the join
 // gives the same labelled cloud; a one-block plan gives the whole-scene run's cloud; a re-run does
-// no finished block again; a block that does not exist is a one-line error.
+// no finished block again; a block that does not exist is a one-line error; failed blocks are named
+// in one line, shown as failed, and a re-run keeps what they had finished.
 
 #include <gtest/gtest.h>
 
@@ -95,6 +96,29 @@ TEST(BlocksProcess, OneBlockIsTheWholeSceneRun) {
   ASSERT_EQ(block.exit_code, 0) << block.err;
   EXPECT_EQ(readJsonFile(dir / "block_out" / "process.json")["blocks"]["per_block"].size(), 1u);
   EXPECT_EQ(labelledCloud(dir / "block"), labelledCloud(dir / "whole"));
+}
+
+TEST(BlocksProcess, FailedBlocksAreNamedAndTheReRunKeepsTheirFinishedStages) {
+  testing::TempDir dir;
+  const testing::CommandResult failed =
+      process(dir / "run", {"--out", (dir / "out").string(), "--block-size", "230", "--segmenter", "false {in} {out}"});
+  EXPECT_EQ(failed.exit_code, 1);
+  EXPECT_EQ(testing::countLines(failed.err), 1) << failed.err;
+  EXPECT_NE(failed.err.find("4 of 4 blocks failed (block 0: "), std::string::npos) << failed.err;
+  EXPECT_FALSE(fs::exists(dir / "run" / "points" / "labelled.ply"));
+  const testing::CommandResult shown =
+      testing::runAerialLift({"blocks", testing::tinySyntheticScene(2).string(), "--run", (dir / "run").string()});
+  ASSERT_EQ(shown.exit_code, 0) << shown.err;
+  EXPECT_NE(shown.out.find("failed: "), std::string::npos) << shown.out;
+
+  // Without the failing segmenter the blocks keep their geometry and finish.
+  const testing::CommandResult again = testing::runAerialLift(
+      {"--threads", "1", "process", testing::tinySyntheticScene(2).string(), "--run", (dir / "run").string(), "--out",
+       (dir / "out").string(), "--iters", "20"});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("failed: "), std::string::npos) << "each block says how it was left: " << again.err;
+  EXPECT_NE(again.err.find("train geometry: already done"), std::string::npos) << again.err;
+  EXPECT_TRUE(fs::exists(dir / "run" / "points" / "labelled.ply"));
 }
 
 }  // namespace
