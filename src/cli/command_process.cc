@@ -244,13 +244,13 @@ struct BlockWork {
 void leadBlocks(const ProcessOptions& o, BlockQueue& queue, BlockWork& work, StageClock& clock, ProcessReport& report) {
   try {
     work.scene = Scene::open(o.scene);
+    if (!work.scene->hasDensePoints())  // before the run folder is made
+      throw fileError(o.scene, "has no dense cloud: a survey in blocks labels the scene's dense points (dense.ply or dense.las)");
     work.run = Run::openOrCreate(o.run, *work.scene, o.seed);
     const BlockPlan plan = runPlan(*work.scene, *work.run, o);
     if (o.block >= static_cast<int>(plan.blocks.size()))
       throw fileError(blockPlanPath(work.run->folder()), "has no block " + std::to_string(o.block) + " (blocks 0-" +
                                                              std::to_string(plan.blocks.size() - 1) + ")");
-    if (!work.scene->hasDensePoints())
-      throw fileError(o.scene, "has no dense cloud: a survey in blocks labels the scene's dense points (dense.ply or dense.las)");
     labelPhotos(*work.scene, o, clock);
     work.stages = fieldStageOptions(*work.scene, o);
     if (!work.stages.semantic)
