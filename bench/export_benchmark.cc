@@ -31,14 +31,14 @@ constexpr double kBlock = 100.0;        // street grid
 constexpr double kLot = 50.0;           // four lots per block
 constexpr double kBuildingSide = 36.0;  // footprint side, centred on its lot
 
-double seconds(Clock::time_point since) {
+double secondsSince(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
-// Synthetic labelled points, chunk by chunk (the chunks the writers receive).
+// Synthetic labelled points, drawn from one random stream.
 class SyntheticCity {
  public:
-  SyntheticCity(const ClassTable& classes, std::uint32_t seed) : classes_(classes), random_(seed) {}
+  SyntheticCity(const ClassTable& classes, std::uint64_t stream) : classes_(classes), random_(stream) {}
 
   PointChunk chunk(std::size_t count) {
     PointChunk points;
@@ -123,24 +123,60 @@ class SyntheticCity {
   std::mt19937_64 random_;
 };
 
-// Yields the benchmark's ENU chunks in turn.
-class ChunkSource : public PointSource {
+// The city as a point source (ENU): chunk k of `chunk_points` is drawn from its own random stream
+// (the seed and k), so that every pass over the city (one per stage) yields the same points without
+// any pass holding more than a chunk. Reads asking for fewer points than a chunk get a short chunk.
+class SyntheticCitySource : public PointSource {
  public:
-  ChunkSource(const std::vector<PointChunk>& chunks, std::uint64_t count)
-      : chunks_(chunks), count_(count) {}
+  SyntheticCitySource(const ClassTable& classes, std::uint32_t seed, std::uint64_t count, std::size_t chunk_points)
+      : classes_(classes), seed_(seed), count_(count), chunk_points_(chunk_points) {}
   std::uint64_t count() const override { return count_; }
   bool hasNormals() const override { return false; }
   bool hasColors() const override { return true; }
-  bool read(std::size_t, PointChunk& chunk) override {
-    if (next_ == chunks_.size()) return false;
-    chunk = chunks_[next_++];
+  bool read(std::size_t max_points, PointChunk& chunk) override {
+    chunk.clear();
+    if (made_ >= count_) return false;
+    const auto start = Clock::now();
+    const std::size_t n =
+        static_cast<std::size_t>(std::min<std::uint64_t>({chunk_points_, max_points, count_ - made_}));
+    SyntheticCity city(classes_, (std::uint64_t{seed_} << 32) | chunks_);
+    chunk = city.chunk(n);
+    made_ += n;
+    ++chunks_;
+    seconds_ += secondsSince(start);
     return true;
+  }
+  // Time spent drawing points so far.
+  double generationSeconds() const { return seconds_; }
+  // A box that holds every point of the city (ground, roofs up to 61 m, tree crowns and cars at
+  // the edge of the street grid).
+  static Eigen::AlignedBox3d enuBounds() {
+    return Eigen::AlignedBox3d(Eigen::Vector3d(-kHalfSide - 12, -kHalfSide - 12, -2.0),
+                               Eigen::Vector3d(kHalfSide + 12, kHalfSide + 12, 63.0));
   }
 
  private:
-  const std::vector<PointChunk>& chunks_;
+  const ClassTable& classes_;
+  std::uint32_t seed_;
   std::uint64_t count_;
-  std::size_t next_ = 0;
+  std::size_t chunk_points_;
+  std::uint64_t made_ = 0, chunks_ = 0;
+  double seconds_ = 0.0;
+};
+
+// Time spent in the calls it measures.
+class StageTimer {
+ public:
+  template <class Action>
+  void time(Action&& action) {
+    const auto start = Clock::now();
+    action();
+    seconds_ += secondsSince(start);
+  }
+  double seconds() const { return seconds_; }
+
+ private:
+  double seconds_ = 0.0;
 };
 
 // Removes the benchmark's folder however the benchmark ends.
@@ -185,9 +221,11 @@ nlohmann::json runExportBenchmark(const ExportBenchmarkOptions& options) {
   const ClassTable classes = ClassTable::defaults();
   const Georeference georeference = Georeference::atOrigin(22.5431, 113.9366, 0.0);
   const Crs utm = georeference.defaultCrs();
+  const CrsTransform transform(georeference, utm);
   const ScratchFolder scratch(options.folder.empty() ? std::filesystem::temp_directory_path()
                                                      : options.folder);
   const std::uint64_t n = options.points;
+  const std::uint64_t draco_points = std::min(n, options.draco_points);
 
   nlohmann::json result;
   result["points"] = n;
@@ -197,68 +235,80 @@ nlohmann::json runExportBenchmark(const ExportBenchmarkOptions& options) {
   result["hardware_threads"] = std::thread::hardware_concurrency();
   double load[3] = {0, 0, 0};
   if (getloadavg(load, 3) == 3) result["load_average_before"] = {load[0], load[1], load[2]};
-
-  auto start = Clock::now();
-  SyntheticCity city(classes, options.seed);
-  std::vector<PointChunk> enu;
-  Eigen::AlignedBox3d enu_bounds;
-  for (std::uint64_t made = 0; made < n; made += options.chunk_points) {
-    enu.push_back(city.chunk(
-        static_cast<std::size_t>(std::min<std::uint64_t>(options.chunk_points, n - made))));
-    for (const auto& p : enu.back().positions) enu_bounds.extend(p);
-  }
-  result["generate_seconds"] = seconds(start);
+  const Eigen::AlignedBox3d enu_bounds = SyntheticCitySource::enuBounds();
   result["enu_extent_m"] = {enu_bounds.sizes().x(), enu_bounds.sizes().y(), enu_bounds.sizes().z()};
-  result["peak_rss_mb_after_generate"] = peakRssMegabytes();
-
-  nlohmann::json& stages = result["stages"];
-  std::vector<PointChunk> converted = enu;
-  const CrsTransform transform(georeference, utm);
-  start = Clock::now();
-  for (PointChunk& chunk : converted) transform.fromEnu(chunk.positions);
-  stages["enu_to_utm"] = rate(seconds(start), n);
 
   PointSetDescription description;
   description.count = n;
-  for (const PointChunk& chunk : converted)
-    for (const auto& p : chunk.positions) description.bounds.extend(p);
+  description.bounds = announcedBounds(transform, enu_bounds);
   description.has_colors = description.has_labels = true;
   description.crs = utm;
   description.classes = &classes;
+  nlohmann::json& stages = result["stages"];
 
-  const auto writeAll = [&](PointWriter& writer, const std::string& name) {
-    const std::filesystem::path path = scratch.path() / name;
-    start = Clock::now();
-    writer.open(path, description);
-    for (const PointChunk& chunk : converted) writer.write(chunk);
-    const double buffered = seconds(start);
-    writer.commit();
-    nlohmann::json stage = rate(seconds(start), n);
-    stage["seconds_in_write"] = buffered;
-    recordFile(stage, path, n);
-    return stage;
-  };
-  LasWriter las;
-  stages["las"] = writeAll(las, "points.las");
-  stages["las"]["target_points_per_second"] = kLasTargetPointsPerSecond;
-  PlyWriter ply;
-  stages["ply"] = writeAll(ply, "points.ply");
-
+  // One pass over the city: each chunk converted, then written as LAS and as PLY.
   {
-    ChunkSource source(enu, n);
+    SyntheticCitySource city(classes, options.seed, n, options.chunk_points);
+    LasWriter las;
+    PlyWriter ply;
+    const std::filesystem::path las_path = scratch.path() / "points.las", ply_path = scratch.path() / "points.ply";
+    StageTimer conversion, las_time, ply_time;
+    las_time.time([&] { las.open(las_path, description); });
+    ply_time.time([&] { ply.open(ply_path, description); });
+    PointChunk chunk;
+    while (city.read(options.chunk_points, chunk)) {
+      conversion.time([&] { transform.fromEnu(chunk.positions); });
+      las_time.time([&] { las.write(chunk); });
+      ply_time.time([&] { ply.write(chunk); });
+    }
+    const double las_in_write = las_time.seconds();
+    las_time.time([&] { las.commit(); });
+    ply_time.time([&] { ply.commit(); });
+    result["generate_points_per_second"] = n / std::max(1e-9, city.generationSeconds());
+    stages["enu_to_utm"] = rate(conversion.seconds(), n);
+    stages["las"] = rate(las_time.seconds(), n);
+    stages["las"]["seconds_in_write"] = las_in_write;
+    stages["las"]["target_points_per_second"] = kLasTargetPointsPerSecond;
+    recordFile(stages["las"], las_path, n);
+    stages["ply"] = rate(ply_time.seconds(), n);
+    recordFile(stages["ply"], ply_path, n);
+  }
+
+  // The export pipeline as `export` runs it (conversion and LAS writing together), the drawing of
+  // the points left out of its time.
+  {
+    SyntheticCitySource city(classes, options.seed, n, options.chunk_points);
     LasWriter writer;
     PointExportOptions export_options;
     export_options.enu_bounds = enu_bounds;
     export_options.chunk_points = options.chunk_points;
     const std::filesystem::path path = scratch.path() / "pipeline.las";
-    const PointExportSummary summary =
-        exportPoints(source, georeference, utm, writer, path, classes, export_options);
-    stages["pipeline_las"] = rate(summary.seconds, summary.points);
+    const PointExportSummary summary = exportPoints(city, georeference, utm, writer, path, classes, export_options);
+    stages["pipeline_las"] = rate(summary.seconds - city.generationSeconds(), summary.points);
     recordFile(stages["pipeline_las"], path, n);
   }
+  result["peak_rss_mb_streaming"] = peakRssMegabytes();
 
-  DracoWriter draco;
-  stages["draco"] = writeAll(draco, "points.drc");
+  // Draco encodes a whole cloud at once (the format has no streamed encoding): the first
+  // `draco_points` points, last, so that its memory shows apart from the streaming stages'.
+  {
+    SyntheticCitySource city(classes, options.seed, draco_points, options.chunk_points);
+    DracoWriter draco;
+    const std::filesystem::path path = scratch.path() / "points.drc";
+    PointSetDescription draco_description = description;
+    draco_description.count = draco_points;
+    StageTimer draco_time;
+    draco_time.time([&] { draco.open(path, draco_description); });
+    PointChunk chunk;
+    while (city.read(options.chunk_points, chunk)) {
+      transform.fromEnu(chunk.positions);
+      draco_time.time([&] { draco.write(chunk); });
+    }
+    draco_time.time([&] { draco.commit(); });
+    stages["draco"] = rate(draco_time.seconds(), draco_points);
+    stages["draco"]["points"] = draco_points;
+    recordFile(stages["draco"], path, draco_points);
+  }
   result["peak_rss_mb"] = peakRssMegabytes();
   if (getloadavg(load, 3) == 3) result["load_average_after"] = {load[0], load[1], load[2]};
   return result;

@@ -59,8 +59,12 @@ nlohmann::json runQueryBenchmark(const QueryBenchmarkOptions& options) {
   const Scene scene = Scene::open(run.sceneFolder(), {false});
   const TrainedFields fields = TrainedFields::load(run);
   CycledPoints source(densePoints(scene), options.points);
-  QueryStatistics statistics;
-  queryPoints(fields, scene.trainViews(), source, statistics);
+  PointQuery query(fields, scene.trainViews(), source);
+  PointChunk labelled;
+  while (query.read(std::size_t{1} << 16, labelled)) {
+    // Each labelled chunk is dropped: only the query is timed, and memory stays that of a chunk.
+  }
+  const QueryStatistics& statistics = query.statistics();
   return {{"points", statistics.points},
           {"seconds", statistics.seconds},
           {"points_per_second", statistics.points / std::max(1e-9, statistics.seconds)},

@@ -18,10 +18,6 @@ Eigen::AlignedBox3d boundsOf(const std::vector<Eigen::Vector3d>& points) {
   return bounds;
 }
 
-// The output-CRS bounds of an ENU box: its corners and the point of its floor horizontally nearest
-// to the ENU origin (the ellipsoid falls away from the tangent plane with distance, so heights are
-// lowest there), converted, plus a margin for the slight bending of the box's edges by the map
-// projection.
 // `points`, converted in place; a point the target cannot express is an Error "out: problem".
 void convert(const CrsTransform& transform, std::vector<Eigen::Vector3d>& points,
              const std::filesystem::path& out) {
@@ -32,21 +28,20 @@ void convert(const CrsTransform& transform, std::vector<Eigen::Vector3d>& points
   }
 }
 
-Eigen::AlignedBox3d announcedBounds(const CrsTransform& transform, const Eigen::AlignedBox3d& enu,
-                                    const std::filesystem::path& out) {
+}  // namespace
+
+Eigen::AlignedBox3d announcedBounds(const CrsTransform& transform, const Eigen::AlignedBox3d& enu) {
   std::vector<Eigen::Vector3d> samples;
   for (int corner = 0; corner < 8; ++corner)
     samples.push_back(enu.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
   const Eigen::Vector3d nearest = Eigen::Vector3d::Zero().cwiseMax(enu.min()).cwiseMin(enu.max());
   samples.emplace_back(nearest.x(), nearest.y(), enu.min().z());
-  convert(transform, samples, out);
+  transform.fromEnu(samples);
   Eigen::AlignedBox3d bounds = boundsOf(samples);
   bounds.min().array() -= kBoundsMargin;
   bounds.max().array() += kBoundsMargin;
   return bounds;
 }
-
-}  // namespace
 
 PointExportSummary exportPoints(PointSource& enu_points, const Georeference& georeference,
                                 const Crs& target, PointWriter& writer,
@@ -72,8 +67,13 @@ PointExportSummary exportPoints(PointSource& enu_points, const Georeference& geo
   };
 
   PointSetDescription description;
-  if (!options.enu_bounds.isEmpty())
-    description.bounds = announcedBounds(transform, options.enu_bounds, out);
+  if (!options.enu_bounds.isEmpty()) {
+    try {
+      description.bounds = announcedBounds(transform, options.enu_bounds);
+    } catch (const Error& e) {
+      throw fileError(out, e.what());
+    }
+  }
   bool more = readConverted();
   if (options.enu_bounds.isEmpty()) description.bounds = boundsOf(chunk.positions);
   description.count = enu_points.count();

@@ -54,12 +54,23 @@ SynthPreset synthPreset(const std::string& name) {
     p.central_block = 86.0;
     p.sparse_points_per_view = 400;
     p.dense_stride = 3;
+  } else if (name == "large") {
+    // The scale of the paper's largest UrbanBIS scenes (999 photos over up to 550 m x 530 m): 990
+    // photos of medium's size over about 780 m x 770 m, for surveys in blocks.
+    p.width = 640, p.height = 480;
+    p.altitude = 140.0;
+    p.flight_lines = 11, p.stations_per_line = 18;
+    p.max_building_height = 80.0;
+    p.terrain_slope = 0.006;
+    p.central_block = 86.0;
+    p.sparse_points_per_view = 400;
+    p.dense_stride = 3;
   } else {
-    throw Error("unknown preset \"" + name + "\" (expected tiny, small or medium)");
+    throw Error("unknown preset \"" + name + "\" (expected tiny, small, medium or large)");
   }
   return p;
 }
 
-std::vector<std::string> synthPresetNames() { return {"tiny", "small", "medium"}; }
+std::vector<std::string> synthPresetNames() { return {"tiny", "small", "medium", "large"}; }
 
 }  // namespace aerial_lift

@@ -10,6 +10,7 @@
 #include "aerial_lift/field/trained_fields.h"
 #include "aerial_lift/lift/run_query.h"
 #include "aerial_lift/pointcloud/box_filter.h"
+#include "aerial_lift/pointcloud/memory_point_source.h"
 
 namespace aerial_lift {
 namespace fs = std::filesystem;
@@ -34,14 +35,17 @@ QueryStatistics queryBlock(const Scene& block_scene, Run& block_run, const Block
   const TrainedFields fields = TrainedFields::load(block_run);
   auto cloud = block_scene.openDensePoints();
   BoxFilter in_box(*cloud, Eigen::AlignedBox3d(block.box.min, block.box.max));
-  QueryStatistics statistics;
-  PointChunk labelled = queryPoints(fields, block_scene.trainViews(), in_box, statistics);
+  PointQuery query(fields, block_scene.trainViews(), in_box);
   BlockLabels labels;
+  PointChunk chunk;
+  while (query.read(std::size_t{1} << 16, chunk)) {
+    labels.classes.insert(labels.classes.end(), chunk.classes.begin(), chunk.classes.end());
+    labels.building_ids.insert(labels.building_ids.end(), chunk.building_ids.begin(), chunk.building_ids.end());
+    labels.confidences.insert(labels.confidences.end(), chunk.confidences.begin(), chunk.confidences.end());
+  }
   labels.indices = in_box.indices();
-  labels.classes = std::move(labelled.classes);
-  labels.building_ids = std::move(labelled.building_ids);
-  labels.confidences = std::move(labelled.confidences);
   writeBlockLabels(blockLabelsPath(block_run), labels);
+  const QueryStatistics& statistics = query.statistics();
   block_run.stage("block") = {{"status", "done"},
                               {"points", statistics.points},
                               {"labelled", statistics.labelled},
@@ -100,11 +104,13 @@ BlockJoinStatistics joinBlocks(const Scene& scene, Run& run, const BlockPlan& pl
   Progress::message("join", std::to_string(plan.blocks.size()) + " blocks: " + std::to_string(joined.statistics.pieces) +
                                 " building pieces joined into " + std::to_string(joined.statistics.buildings) +
                                 " buildings (" + std::to_string(joined.statistics.matches) + " matches in the margins)");
-  writeQueryResult(scene, run, points, statistics.query, scene.inventory().dense_path.string(), {},
-                   {{"blocks", plan.blocks.size()},
-                    {"building_pieces", joined.statistics.pieces},
-                    {"joined_buildings", joined.statistics.buildings},
-                    {"margin_matches", joined.statistics.matches}});
+  MemoryPointSource joined_points(std::move(points));
+  const BuildingCleanupStatistics cleanup = writeLabelledCloud(scene, run, joined_points);
+  recordQuery(run, statistics.query, cleanup, scene.inventory().dense_path.string(),
+              {{"blocks", plan.blocks.size()},
+               {"building_pieces", joined.statistics.pieces},
+               {"joined_buildings", joined.statistics.buildings},
+               {"margin_matches", joined.statistics.matches}});
   return statistics;
 }
 

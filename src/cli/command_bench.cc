@@ -51,12 +51,14 @@ void printExportBenchmark(const nlohmann::json& r) {
   for (const char* stage : {"enu_to_utm", "las", "ply", "pipeline_las", "draco"}) {
     const auto& s = r["stages"][stage];
     std::printf("  %-14s %12.0f points/s", stage, s["points_per_second"].get<double>());
+    if (s.contains("points")) std::printf("  (first %llu points)", s["points"].get<unsigned long long>());
     if (s.contains("bytes_per_point")) std::printf("  %6.1f bytes/point", s["bytes_per_point"].get<double>());
     if (s.contains("target_points_per_second"))
       std::printf("  (target >= %.0f M/s)", s["target_points_per_second"].get<double>() / 1e6);
     std::printf("\n");
   }
-  std::printf("  %-14s %12.0f MB\n", "peak RSS", r["peak_rss_mb"].get<double>());
+  std::printf("  %-14s %12.0f MB before Draco, %.0f MB in all\n", "peak RSS", r["peak_rss_mb_streaming"].get<double>(),
+              r["peak_rss_mb"].get<double>());
 }
 
 void setupExportBench(CLI::App& bench) {
@@ -66,6 +68,8 @@ void setupExportBench(CLI::App& bench) {
   CLI::App* command = bench.add_subcommand("export", "Query and LAS/PLY/Draco writing speed on a large labelled cloud");
   command->add_option("--points", options->points, "Points of the cloud (default 10 M)");
   command->add_option("--chunk", options->chunk_points, "Points per chunk");
+  command->add_option("--draco-points", options->draco_points,
+                      "Points of the Draco stage at most (Draco encodes a whole cloud in memory; default 10 M)");
   command->add_option("--folder", options->folder, "Where the files are written (default: the temp folder)");
   command->add_option("--run", *run, "Also time the query of this trained run's fields over as many points");
   command->add_flag("--json", *json, "Print JSON");

@@ -20,6 +20,7 @@
 #include "aerial_lift/lift/run_frame.h"
 #include "aerial_lift/lift/run_query.h"
 #include "aerial_lift/scene/scene.h"
+#include "aerial_lift/synth/preset.h"
 #include "aerial_lift/synth/synth_scene.h"
 #include "command.h"
 #include "run_export.h"
@@ -140,7 +141,7 @@ void setupDemo(CLI::App& app, const GlobalOptions&) {
   auto o = std::make_shared<DemoOptions>();
   CLI::App* command = app.add_subcommand("demo", "The whole pipeline on a synthetic city, every export and a summary");
   command->add_option("--out", o->out, "Folder of the scene, run and exports (reused: done stages are skipped)");
-  command->add_option("--preset", o->preset, "Synthetic city size")->check(CLI::IsMember({"tiny", "small", "medium"}));
+  command->add_option("--preset", o->preset, "Synthetic city size")->check(CLI::IsMember(synthPresetNames()));
   command->add_option("--seed", o->seed, "City and training seed");
   command->add_option("--dsn", o->dsn, "Also export to PostGIS (libpq connection string)");
   command->add_option("--iters", o->iterations, "Iterations of every training stage (default: each stage's own)");

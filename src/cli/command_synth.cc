@@ -1,4 +1,4 @@
-// aerial_lift synth --preset tiny|small|medium --seed N --out SCENE [--origin LAT,LON,H]
+// aerial_lift synth --preset tiny|small|medium|large --seed N --out SCENE [--origin LAT,LON,H]
 // [--noise FILE]: generates a synthetic aerial city scene with its ground truth.
 
 #include <cmath>
@@ -7,6 +7,7 @@
 
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/progress.h"
+#include "aerial_lift/synth/preset.h"
 #include "aerial_lift/synth/synth_scene.h"
 #include "command.h"
 
@@ -48,8 +49,8 @@ GeodeticPoint parseOrigin(const std::string& text) {
 void setupSynthCommand(CLI::App& app, const GlobalOptions&) {
   auto options = std::make_shared<SynthCommandOptions>();
   CLI::App* command = app.add_subcommand("synth", "Generate a synthetic aerial city scene with ground truth");
-  command->add_option("--preset", options->preset, "Scene size: tiny (10 images), small (60), medium (200)")
-      ->check(CLI::IsMember({"tiny", "small", "medium"}));
+  command->add_option("--preset", options->preset, "Scene size: tiny (10 images), small (60), medium (200), large (990)")
+      ->check(CLI::IsMember(synthPresetNames()));
   command->add_option("--seed", options->seed, "Random seed (the output is identical for a seed)");
   command->add_option("--out", options->out, "Scene folder to write")->required();
   command->add_option("--origin", options->origin,

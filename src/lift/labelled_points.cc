@@ -3,21 +3,24 @@
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/pointcloud/ply_reader.h"
-#include "aerial_lift/pointcloud/ply_writer.h"
 
 namespace aerial_lift {
 namespace fs = std::filesystem;
 
 fs::path labelledPointsPath(const Run& run) { return run.folder() / "points" / "labelled.ply"; }
 
-void writeLabelledPoints(const fs::path& path, const PointChunk& points) {
+PlyPointWriter labelledPointsWriter(const fs::path& path, std::uint64_t count, bool normals, bool colors) {
   fs::create_directories(path.parent_path());
   PlyLayout layout;
   layout.double_positions = true;
-  layout.normals = !points.normals.empty();
-  layout.colors = !points.colors.empty();
+  layout.normals = normals;
+  layout.colors = colors;
   layout.classes = layout.building_ids = layout.confidences = true;
-  PlyPointWriter writer(path, layout, points.size(), {"aerial_lift labelled points, local ENU metres"});
+  return PlyPointWriter(path, layout, count, {"aerial_lift labelled points, local ENU metres"});
+}
+
+void writeLabelledPoints(const fs::path& path, const PointChunk& points) {
+  PlyPointWriter writer = labelledPointsWriter(path, points.size(), !points.normals.empty(), !points.colors.empty());
   writer.write(points);
   writer.commit();
 }

@@ -7,14 +7,30 @@
 #include "aerial_lift/densify/field_dense_cloud.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/field/trained_fields.h"
+#include "aerial_lift/lift/building_point_subset.h"
 #include "aerial_lift/lift/labelled_points.h"
 #include "aerial_lift/lift/run_footprints.h"
 #include "aerial_lift/lift/run_frame.h"
+#include "aerial_lift/pointcloud/ply_reader.h"
+#include "aerial_lift/pointcloud/ply_writer.h"
 #include "aerial_lift/scene/scene.h"
 
 namespace aerial_lift {
 
+namespace fs = std::filesystem;
+
 namespace {
+
+constexpr std::size_t kChunkPoints = std::size_t{1} << 16;
+
+// A file that is removed when this goes out of scope, however the scope ends.
+struct ScratchFile {
+  fs::path path;
+  ~ScratchFile() {
+    std::error_code ignored;
+    fs::remove(path, ignored);
+  }
+};
 
 // The cloud to label: the one asked for, the scene's dense cloud, else the field's (densify).
 std::string cloudToLabel(const Scene& scene, const Run& run, const std::string& points_file) {
@@ -34,25 +50,48 @@ QueryStatistics queryRun(const Scene& scene, Run& run, const std::string& points
   const TrainedFields fields = TrainedFields::load(run);
   const std::string source_name = cloudToLabel(scene, run, points_file);
   auto source = openCloud(scene, source_name);
-  QueryStatistics statistics;
-  PointChunk labelled = queryPoints(fields, scene.trainViews(), *source, statistics);
-  writeQueryResult(scene, run, labelled, statistics, source_name, cleanup_options);
-  return statistics;
+  PointQuery labelled(fields, scene.trainViews(), *source);
+  const BuildingCleanupStatistics cleanup = writeLabelledCloud(scene, run, labelled, cleanup_options);
+  recordQuery(run, labelled.statistics(), cleanup, source_name);
+  return labelled.statistics();
 }
 
-void writeQueryResult(const Scene& scene, Run& run, PointChunk& labelled, const QueryStatistics& statistics,
-                      const std::string& source_name, const BuildingCleanupOptions& cleanup_options,
-                      const nlohmann::json& extra) {
+BuildingCleanupStatistics writeLabelledCloud(const Scene& scene, Run& run, PointSource& labelled,
+                                             const BuildingCleanupOptions& cleanup_options) {
+  const fs::path out = labelledPointsPath(run);
+  const ScratchFile as_labelled{out.parent_path() / "labelled.unclean.ply"};
+  BuildingPointSubset buildings(scene.classes().building());
+  {
+    PlyPointWriter writer = labelledPointsWriter(as_labelled.path, labelled.count(), labelled.hasNormals(), labelled.hasColors());
+    PointChunk chunk;
+    for (std::uint64_t first = 0; labelled.read(kChunkPoints, chunk); first += chunk.size()) {
+      buildings.collect(chunk, first);
+      writer.write(chunk);
+    }
+    writer.commit();
+  }
   // Building ids: the official footprints' where the run has them, else the field's, cleaned.
   BuildingCleanupStatistics cleanup;
   if (const auto footprints = recordedFootprints(run)) {
     const AppliedFootprints applied =
-        applyFootprints(*footprints, runCoverage(run), {scene.georeference(), scene.classes()}, labelled);
+        applyFootprints(*footprints, runCoverage(run), {scene.georeference(), scene.classes()}, buildings.points());
     for (std::size_t count : applied.assignment.points_per_footprint) cleanup.buildings += count > 0;
   } else {
-    cleanup = cleanBuildingIds(labelled, scene.classes().building(), cleanup_options);
+    cleanup = cleanBuildingIds(buildings.points(), scene.classes().building(), cleanup_options);
   }
-  writeLabelledPoints(labelledPointsPath(run), labelled);
+  PlyReader reader(as_labelled.path);
+  PlyPointWriter writer = labelledPointsWriter(out, reader.count(), reader.hasNormals(), reader.hasColors());
+  PointChunk chunk;
+  for (std::uint64_t first = 0; reader.read(kChunkPoints, chunk); first += chunk.size()) {
+    buildings.applyTo(chunk, first);
+    writer.write(chunk);
+  }
+  writer.commit();
+  return cleanup;
+}
+
+void recordQuery(Run& run, const QueryStatistics& statistics, const BuildingCleanupStatistics& cleanup,
+                 const std::string& source_name, const nlohmann::json& extra) {
   Progress::message("query", std::to_string(statistics.labelled) + " of " + std::to_string(statistics.points) +
                                  " points labelled (" + std::to_string(statistics.unseen) + " unseen, " +
                                  std::to_string(statistics.off_surface) + " off the surface), " +
@@ -78,15 +117,22 @@ void writeQueryResult(const Scene& scene, Run& run, PointChunk& labelled, const 
 std::uint64_t writeUnlabelledCloud(const Scene& scene, Run& run) {
   const std::string source_name = cloudToLabel(scene, run, "");
   auto source = openCloud(scene, source_name);
-  PointChunk points = readAllPoints(*source);
-  points.classes.assign(points.size(), static_cast<std::uint8_t>(scene.classes().unlabelled()));
-  points.building_ids.assign(points.size(), 0);
-  points.confidences.assign(points.size(), 0);
-  writeLabelledPoints(labelledPointsPath(run), points);
-  run.stage("query") = {{"status", "done"}, {"points", points.size()}, {"labels", "none"}, {"source", source_name}};
+  PlyPointWriter writer =
+      labelledPointsWriter(labelledPointsPath(run), source->count(), source->hasNormals(), source->hasColors());
+  PointChunk chunk;
+  std::uint64_t points = 0;
+  while (source->read(kChunkPoints, chunk)) {
+    chunk.classes.assign(chunk.size(), static_cast<std::uint8_t>(scene.classes().unlabelled()));
+    chunk.building_ids.assign(chunk.size(), 0);
+    chunk.confidences.assign(chunk.size(), 0);
+    writer.write(chunk);
+    points += chunk.size();
+  }
+  writer.commit();
+  run.stage("query") = {{"status", "done"}, {"points", points}, {"labels", "none"}, {"source", source_name}};
   run.save();
-  Progress::message("query", std::to_string(points.size()) + " points kept with their colours, unlabelled (no semantic field)");
-  return points.size();
+  Progress::message("query", std::to_string(points) + " points kept with their colours, unlabelled (no semantic field)");
+  return points;
 }
 
 }  // namespace aerial_lift

@@ -2,6 +2,8 @@
 
 #include "aerial_lift/pointcloud/point_source.h"
 
+#include <type_traits>
+
 namespace aerial_lift {
 
 void PointChunk::clear() {
@@ -36,6 +38,21 @@ void PointChunk::append(const PointChunk& other) {
   appendTo(classes, other.classes);
   appendTo(building_ids, other.building_ids);
   appendTo(confidences, other.confidences);
+}
+
+PointChunk PointChunk::slice(std::size_t begin, std::size_t end) const {
+  const auto part = [&](const auto& values) {
+    using Values = std::decay_t<decltype(values)>;
+    return values.empty() ? Values() : Values(values.begin() + begin, values.begin() + end);
+  };
+  PointChunk chunk;
+  chunk.positions = part(positions);
+  chunk.normals = part(normals);
+  chunk.colors = part(colors);
+  chunk.classes = part(classes);
+  chunk.building_ids = part(building_ids);
+  chunk.confidences = part(confidences);
+  return chunk;
 }
 
 PointChunk readAllPoints(PointSource& source, std::size_t piece) {

@@ -102,8 +102,9 @@ TEST(BlockPlan, APhotoLimitCutsFinerUntilItHolds) {
   const BlockPlan plan = planBlocks(scene, field, options);
   EXPECT_GT(plan.blocks.size(), 1u);
   for (const Block& block : plan.blocks)
-    if (std::find(plan.over_photo_limit.begin(), plan.over_photo_limit.end(), block.id) == plan.over_photo_limit.end())
+    if (std::find(plan.over_photo_limit.begin(), plan.over_photo_limit.end(), block.id) == plan.over_photo_limit.end()) {
       EXPECT_LE(static_cast<int>(block.photos.size()), options.max_photos) << "block " << block.id;
+    }
   EXPECT_LT(plan.over_photo_limit.size(), plan.blocks.size());
 }
 

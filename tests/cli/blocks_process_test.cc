@@ -96,6 +96,8 @@ TEST(BlocksProcess, OneBlockIsTheWholeSceneRun) {
   ASSERT_EQ(block.exit_code, 0) << block.err;
   EXPECT_EQ(readJsonFile(dir / "block_out" / "process.json")["blocks"]["per_block"].size(), 1u);
   EXPECT_EQ(labelledCloud(dir / "block"), labelledCloud(dir / "whole"));
+  for (const char* run : {"whole", "block"})
+    EXPECT_FALSE(fs::exists(dir / run / "points" / "labelled.unclean.ply")) << run << ": the query's scratch file is left";
 }
 
 TEST(BlocksProcess, FailedBlocksAreNamedAndTheReRunKeepsTheirFinishedStages) {

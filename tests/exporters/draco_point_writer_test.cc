@@ -202,7 +202,7 @@ TEST(DracoWriter, BadInputIsAClearErrorAndLeavesNothing) {
   {
     DracoWriter writer;
     writer.open(path, description);
-    writer.write(testing::slicePoints(points, 0, 9));
+    writer.write(points.slice(0, 9));
     EXPECT_EQ(errorOf([&] { writer.commit(); }),
               path.string() + ": 9 points written, but the point set description announced 10");
   }

@@ -32,21 +32,6 @@ PointChunk labelledEnuPoints(std::size_t count) {
   return chunk;
 }
 
-PointChunk slicePoints(const PointChunk& all, std::size_t begin, std::size_t end) {
-  const auto part = [&](const auto& values) {
-    using Values = std::decay_t<decltype(values)>;
-    return values.empty() ? Values() : Values(values.begin() + begin, values.begin() + end);
-  };
-  PointChunk chunk;
-  chunk.positions = part(all.positions);
-  chunk.normals = part(all.normals);
-  chunk.colors = part(all.colors);
-  chunk.classes = part(all.classes);
-  chunk.building_ids = part(all.building_ids);
-  chunk.confidences = part(all.confidences);
-  return chunk;
-}
-
 PointSetDescription describePoints(const PointChunk& points, const Crs& crs,
                                    const ClassTable& classes) {
   PointSetDescription description;
@@ -65,22 +50,8 @@ void writeInChunks(PointWriter& writer, const std::filesystem::path& path,
                    std::size_t chunk) {
   writer.open(path, description);
   for (std::size_t begin = 0; begin < points.size(); begin += chunk)
-    writer.write(slicePoints(points, begin, std::min(points.size(), begin + chunk)));
+    writer.write(points.slice(begin, std::min(points.size(), begin + chunk)));
   writer.commit();
-}
-
-MemoryPointSource::MemoryPointSource(PointChunk points)
-    : points_(std::move(points)), announced_(points_.size()) {}
-
-MemoryPointSource::MemoryPointSource(PointChunk points, std::uint64_t announced)
-    : points_(std::move(points)), announced_(announced) {}
-
-bool MemoryPointSource::read(std::size_t max_points, PointChunk& chunk) {
-  if (next_ >= points_.size()) return false;
-  const std::size_t end = std::min(points_.size(), next_ + max_points);
-  chunk = slicePoints(points_, next_, end);
-  next_ = end;
-  return true;
 }
 
 std::vector<long> matchPoints(const std::vector<Eigen::Vector3d>& expected,

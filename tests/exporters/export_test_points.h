@@ -1,6 +1,5 @@
 #pragma once
-// Labelled test points in the ENU frame, an in-memory point source, and helpers the point and mesh
-// export tests share.
+// Labelled test points in the ENU frame and helpers the point and mesh export tests share.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -20,9 +19,6 @@ namespace aerial_lift::testing {
 // it finds a point again after Draco reordered them) and confidences. Points are >= 0.3 m apart.
 PointChunk labelledEnuPoints(std::size_t count);
 
-// The points [begin, end) of a chunk, with every attribute it has.
-PointChunk slicePoints(const PointChunk& points, std::size_t begin, std::size_t end);
-
 // A description of `points` (their count and exact bounds) in `crs`.
 PointSetDescription describePoints(const PointChunk& points, const Crs& crs,
                                    const ClassTable& classes);
@@ -31,23 +27,6 @@ PointSetDescription describePoints(const PointChunk& points, const Crs& crs,
 void writeInChunks(PointWriter& writer, const std::filesystem::path& path,
                    const PointSetDescription& description, const PointChunk& points,
                    std::size_t chunk);
-
-// Yields the points of a chunk in pieces of the requested size; announces `announced` points
-// (by default the true count).
-class MemoryPointSource : public PointSource {
- public:
-  explicit MemoryPointSource(PointChunk points);
-  MemoryPointSource(PointChunk points, std::uint64_t announced);
-  std::uint64_t count() const override { return announced_; }
-  bool hasNormals() const override { return false; }
-  bool hasColors() const override { return !points_.colors.empty(); }
-  bool read(std::size_t max_points, PointChunk& chunk) override;
-
- private:
-  PointChunk points_;
-  std::uint64_t announced_ = 0;
-  std::size_t next_ = 0;
-};
 
 // For each of `found`, the index of the point of `expected` within `tolerance` (per coordinate)
 // of it; a test failure (and -1) where there is none or more than one.

@@ -154,7 +154,7 @@ TEST(PlyWriter, WrongCountsAndChunksAreClearErrorsAndLeaveNothing) {
   {
     PlyWriter writer;
     writer.open(path, description);
-    writer.write(testing::slicePoints(points, 0, 6));
+    writer.write(points.slice(0, 6));
     EXPECT_EQ(errorOf([&] { writer.commit(); }),
               path.string() + ": 6 points written, but the point set description announced 10");
   }
@@ -163,7 +163,7 @@ TEST(PlyWriter, WrongCountsAndChunksAreClearErrorsAndLeaveNothing) {
     writer.open(path, description);
     writer.write(points);
     EXPECT_EQ(
-        errorOf([&] { writer.write(testing::slicePoints(points, 0, 1)); }),
+        errorOf([&] { writer.write(points.slice(0, 1)); }),
         path.string() + ": more points written than the 10 the point set description announced");
     EXPECT_NE(errorOf([&] { writer.commit(); }).find("a write failed"), std::string::npos);
   }

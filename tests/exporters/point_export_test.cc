@@ -14,6 +14,7 @@
 #include "aerial_lift/exporters/point_writer_registry.h"
 #include "aerial_lift/geo/crs_transform.h"
 #include "aerial_lift/pointcloud/las_reader.h"
+#include "aerial_lift/pointcloud/memory_point_source.h"
 #include "aerial_lift/pointcloud/ply_reader.h"
 #include "aerial_lift/scene/class_table.h"
 #include "building_test_inventory.h"
@@ -44,7 +45,7 @@ TEST(ExportPoints, LasInUtmHoldsEveryPointAsCrsTransformConvertsIt) {
   const Georeference georeference = testing::shenzhenGeoreference();
   const Crs utm = georeference.defaultCrs();
   const PointChunk enu = testing::labelledEnuPoints(2500);
-  testing::MemoryPointSource source(enu);
+  MemoryPointSource source(enu);
   PointExportOptions options;
   options.enu_bounds = boundsOf(enu.positions);
   options.chunk_points = 600;
@@ -98,7 +99,7 @@ TEST(ExportPoints, LocalEnuKeepsTheCoordinates) {
   const ClassTable classes = ClassTable::defaults();
   const Georeference georeference = testing::shenzhenGeoreference();
   const PointChunk enu = testing::labelledEnuPoints(900);
-  testing::MemoryPointSource source(enu);
+  MemoryPointSource source(enu);
   PointExportOptions options;
   options.chunk_points = 256;
   PlyWriter writer;
@@ -118,7 +119,7 @@ TEST(ExportPoints, WithoutAnEnuBoxTheFirstChunkGivesTheOffsets) {
   const ClassTable classes = ClassTable::defaults();
   const Georeference georeference = testing::shenzhenGeoreference();
   const PointChunk enu = testing::labelledEnuPoints(3000);
-  testing::MemoryPointSource source(enu);
+  MemoryPointSource source(enu);
   PointExportOptions options;
   options.chunk_points = 100;
   LasWriter writer;
@@ -146,7 +147,7 @@ TEST(ExportPoints, EveryFormatOfTheRegistry) {
   EXPECT_EQ(pointWriterFormats(), (std::vector<std::string>{"las", "ply", "draco"}));
   for (const std::string& format : pointWriterFormats()) {
     SCOPED_TRACE(format);
-    testing::MemoryPointSource source(enu);
+    MemoryPointSource source(enu);
     const auto path = dir / ("points." + format);
     PointExportOptions options;
     options.chunk_points = 300;
@@ -164,13 +165,41 @@ TEST(ExportPoints, EveryFormatOfTheRegistry) {
             "unsupported point format \"laz\": supported are las, ply, draco");
 }
 
+// Streaming is invisible in the files: a cloud exported in chunks of 37 points (every chunk
+// converted and written before the next is read) gives the same bytes as the same cloud handed
+// to the writer whole, in every format.
+TEST(ExportPoints, ChunksGiveTheSameBytesAsTheWholeCloudInOnePiece) {
+  testing::TempDir dir;
+  const ClassTable classes = ClassTable::defaults();
+  const Georeference georeference = testing::shenzhenGeoreference();
+  const PointChunk enu = testing::labelledEnuPoints(2000);
+  Eigen::AlignedBox3d enu_box;
+  for (const Eigen::Vector3d& p : enu.positions) enu_box.extend(p);
+  for (const std::string& format : pointWriterFormats()) {
+    SCOPED_TRACE(format);
+    const auto exportWith = [&](std::size_t chunk_points, const std::string& name) {
+      MemoryPointSource source(enu);
+      PointExportOptions options;
+      options.enu_bounds = enu_box;
+      options.chunk_points = chunk_points;
+      const auto writer = makePointWriter(format);
+      exportPoints(source, georeference, georeference.defaultCrs(), *writer, dir / name, classes, options);
+      return testing::readFile(dir / name);
+    };
+    const std::string whole = exportWith(enu.size(), "whole." + format);
+    const std::string streamed = exportWith(37, "streamed." + format);
+    ASSERT_GT(whole.size(), 2000u);
+    EXPECT_TRUE(whole == streamed) << "the files differ";
+  }
+}
+
 TEST(ExportPoints, AnEmptySourceGivesEmptyFiles) {
   testing::TempDir dir;
   const ClassTable classes = ClassTable::defaults();
   const Georeference georeference = testing::shenzhenGeoreference();
   for (const std::string& format : pointWriterFormats()) {
     SCOPED_TRACE(format);
-    testing::MemoryPointSource source{PointChunk()};
+    MemoryPointSource source{PointChunk()};
     const auto path = dir / ("empty." + format);
     const auto writer = makePointWriter(format);
     const PointExportSummary summary =
@@ -195,7 +224,7 @@ TEST(ExportPoints, AForcedZoneFarFromTheSceneIsAOneLineErrorAndLeavesNothing) {
     for (const std::string& format : pointWriterFormats()) {
       SCOPED_TRACE(format + (with_box ? " with the ENU box" : " without"));
       const PointChunk enu = testing::labelledEnuPoints(500);
-      testing::MemoryPointSource source(enu);
+      MemoryPointSource source(enu);
       PointExportOptions options;
       if (with_box) options.enu_bounds = boundsOf(enu.positions);
       const auto path = dir / ("points." + format);
@@ -218,7 +247,7 @@ TEST(ExportPoints, AnUnwritablePathOrAShortSourceLeavesNothing) {
   writeTextFileAtomically(dir / "file", "not a folder");
   for (const std::string& format : pointWriterFormats()) {
     SCOPED_TRACE(format);
-    testing::MemoryPointSource source(testing::labelledEnuPoints(50));
+    MemoryPointSource source(testing::labelledEnuPoints(50));
     const auto path = dir / "file" / ("points." + format);
     const auto writer = makePointWriter(format);
     EXPECT_EQ(errorOf([&] {
@@ -230,7 +259,7 @@ TEST(ExportPoints, AnUnwritablePathOrAShortSourceLeavesNothing) {
   }
   for (const std::string& format : {std::string("ply"), std::string("draco")}) {
     SCOPED_TRACE(format);
-    testing::MemoryPointSource source(testing::labelledEnuPoints(50), 60);
+    MemoryPointSource source(testing::labelledEnuPoints(50), 60);
     const auto path = dir / ("short." + format);
     const auto writer = makePointWriter(format);
     EXPECT_EQ(errorOf([&] {
@@ -239,7 +268,7 @@ TEST(ExportPoints, AnUnwritablePathOrAShortSourceLeavesNothing) {
               }),
               path.string() + ": 50 points written, but the point set description announced 60");
   }
-  testing::MemoryPointSource source(testing::labelledEnuPoints(5));
+  MemoryPointSource source(testing::labelledEnuPoints(5));
   PointExportOptions no_chunk;
   no_chunk.chunk_points = 0;
   LasWriter writer;

@@ -38,8 +38,12 @@ TEST(PixelRegion, TwoHalvesOfTheBoxShareEveryPhotoBetweenThem) {
         continue;
       }
       EXPECT_EQ((in_west(r, c) != 0) + (in_east(r, c) != 0), 1) << "pixel " << r << "," << c;
-      if (in_west(r, c)) EXPECT_LE(point.x(), west.max.x());
-      if (in_east(r, c)) EXPECT_GE(point.x(), east.min.x());
+      if (in_west(r, c)) {
+        EXPECT_LE(point.x(), west.max.x());
+      }
+      if (in_east(r, c)) {
+        EXPECT_GE(point.x(), east.min.x());
+      }
     }
   EXPECT_GT(west_pixels, 0);
   EXPECT_GT(east_pixels, 0);

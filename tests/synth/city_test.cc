@@ -87,7 +87,7 @@ TEST(CityBuilding, PitchedAndSteppedRoofStatistics) {
 }
 
 TEST(CityGenerator, HonoursThePresetLimitsAndPutsALargeGreyBuildingInTheCentre) {
-  for (const std::string name : {"tiny", "small"}) {
+  for (const std::string name : {"tiny", "small", "large"}) {
     const SynthPreset preset = synthPreset(name);
     const City city = generateCity(preset, 7);
     ASSERT_GT(city.buildings.size(), 10u);
@@ -114,6 +114,17 @@ TEST(CityGenerator, HonoursThePresetLimitsAndPutsALargeGreyBuildingInTheCentre) 
     // The terrain slope stays gentle.
     EXPECT_LE(std::hypot(city.terrain.slope_x, city.terrain.slope_y), 0.01);
   }
+}
+
+// The survey for city-scale runs: the paper's UrbanBIS scenes are 677-999 photos over up to
+// 550 m x 530 m.
+TEST(CityGenerator, TheLargePresetIsASurveyOfUrbanBisScale) {
+  const SynthPreset large = synthPreset("large"), medium = synthPreset("medium");
+  EXPECT_EQ(large.imageCount(), 990);
+  const Eigen::Vector2d extent = 2.0 * large.surveyHalfExtent();
+  EXPECT_GT(extent.x(), 550.0);
+  EXPECT_GT(extent.y(), 530.0);
+  EXPECT_GT(extent.prod(), 3.0 * (2.0 * medium.surveyHalfExtent()).prod());
 }
 
 TEST(CityGenerator, IsDeterministicForASeed) {

@@ -4,11 +4,11 @@
 // field (embedding -> nearest cluster centroid, or the assignment slot). Points that no training
 // camera sees, or that lie in empty space (outside the occupied cells of the radiance field's
 // occupancy grid: MVS outliers, far from the reconstructed surface), are left unlabelled.
-// Points stream through in chunks; only the output arrays grow with the cloud.
 
 #include <cstdint>
 #include <vector>
 
+#include "aerial_lift/core/progress.h"
 #include "aerial_lift/field/trained_fields.h"
 #include "aerial_lift/pointcloud/point_source.h"
 
@@ -24,10 +24,29 @@ struct QueryStatistics {
   double seconds = 0.0;
 };
 
-// Labels `source` (ENU points) with `fields` (semantic and instance stages done). The result
-// carries positions, normals and colours as the source had them, classes, building ids and
-// confidences.
-PointChunk queryPoints(const TrainedFields& fields, const std::vector<const View*>& cameras, PointSource& source,
-                       QueryStatistics& statistics);
+// The query as a filter stage of the point pipeline (PDAL's filter): every chunk read through it
+// comes from `source` (ENU points) labelled by `fields` (semantic and instance stages done), with
+// the positions, normals and colours the source had, classes, building ids and confidences. Chunks
+// are at most 65536 points (the batch the fields are evaluated in), so memory does not grow with
+// the cloud. Progress "query" on stderr until the source is exhausted.
+class PointQuery : public PointSource {
+ public:
+  PointQuery(const TrainedFields& fields, std::vector<const View*> cameras, PointSource& source);
+  std::uint64_t count() const override { return source_.count(); }
+  bool hasNormals() const override { return source_.hasNormals(); }
+  bool hasColors() const override { return source_.hasColors(); }
+  bool read(std::size_t max_points, PointChunk& chunk) override;
+  // Of the points read so far; `seconds` the time spent reading and labelling them.
+  const QueryStatistics& statistics() const { return statistics_; }
+
+ private:
+  void label(PointChunk& chunk);
+
+  const TrainedFields& fields_;
+  std::vector<const View*> cameras_;
+  PointSource& source_;
+  QueryStatistics statistics_;
+  Progress progress_;
+};
 
 }  // namespace aerial_lift

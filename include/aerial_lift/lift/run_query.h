@@ -8,6 +8,7 @@
 
 #include "aerial_lift/analytics/building_id_cleanup.h"
 #include "aerial_lift/lift/point_query.h"
+#include "aerial_lift/pointcloud/point_source.h"
 
 namespace aerial_lift {
 
@@ -19,16 +20,23 @@ class Scene;
 QueryStatistics queryRun(const Scene& scene, Run& run, const std::string& points_file = "",
                          const BuildingCleanupOptions& cleanup = {});
 
-// The rest of the query for a labelled cloud (`statistics` of how it was labelled, from
-// `source_name`): building ids from the recorded footprints or cleaned, the cloud written and the
-// stage recorded (with `extra` added to its record). A survey in blocks ends its join with it.
-void writeQueryResult(const Scene& scene, Run& run, PointChunk& labelled, const QueryStatistics& statistics,
-                      const std::string& source_name, const BuildingCleanupOptions& cleanup = {},
-                      const nlohmann::json& extra = nlohmann::json::object());
+// The rest of the query for points streaming from `labelled` (ENU, classes and building ids as
+// labelled): building ids from the recorded footprints or cleaned, and the cloud written to
+// RUN/points/labelled.ply. Only the building points are held together (the ids need them all);
+// the cloud streams to a scratch file beside it as labelled, then once more into place with the
+// final ids (the scratch file is removed however it ends).
+BuildingCleanupStatistics writeLabelledCloud(const Scene& scene, Run& run, PointSource& labelled,
+                                             const BuildingCleanupOptions& cleanup = {});
+
+// Records the query stage in run.json (how the points from `source_name` were labelled, the ids'
+// clean-up, and `extra`) and reports it on stderr. A survey in blocks ends its join with it.
+void recordQuery(Run& run, const QueryStatistics& statistics, const BuildingCleanupStatistics& cleanup,
+                 const std::string& source_name, const nlohmann::json& extra = nlohmann::json::object());
 
 // For a run without a semantic field (a survey without labels): the same cloud, in ENU with its
 // colours, every point unlabelled and without a building, as RUN/points/labelled.ply, so that it
-// exports like a labelled one (stage "query" records labels "none"). Returns the point count.
+// exports like a labelled one (stage "query" records labels "none"); streamed. Returns the point
+// count.
 std::uint64_t writeUnlabelledCloud(const Scene& scene, Run& run);
 
 }  // namespace aerial_lift

@@ -28,6 +28,8 @@ struct PointChunk {
   void resize(std::size_t count, bool normals, bool colors, bool labels);
   // Appends every attribute array of `other` to this one's (the caller keeps them consistent).
   void append(const PointChunk& other);
+  // Points [begin, end) with every attribute this chunk carries.
+  PointChunk slice(std::size_t begin, std::size_t end) const;
 };
 
 class PointSource;

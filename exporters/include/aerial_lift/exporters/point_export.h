@@ -16,6 +16,7 @@
 namespace aerial_lift {
 
 class ClassTable;
+class CrsTransform;
 
 struct PointExportOptions {
   // A box of the ENU frame that holds every point (e.g. the scene box). Its corners (and the point
@@ -35,6 +36,12 @@ struct PointExportSummary {
   Eigen::AlignedBox3d bounds;  // of the written points, in the output CRS
   double seconds = 0.0;
 };
+
+// The output-CRS bounds of an ENU box, as announced to a writer: its corners and the point of its
+// floor horizontally nearest to the ENU origin (the ellipsoid falls away from the tangent plane
+// with distance, so heights are lowest there), converted, plus 1 m for the slight bending of the
+// box's edges by the map projection. A corner the target cannot express is an Error.
+Eigen::AlignedBox3d announcedBounds(const CrsTransform& transform, const Eigen::AlignedBox3d& enu);
 
 // Reads `enu_points` to the end in chunks, converts every position with CrsTransform(georeference,
 // target) (in parallel), and writes them through `writer`, which it opens at `out` (count:

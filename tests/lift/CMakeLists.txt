@@ -1,0 +1,3 @@
+aerial_lift_test(lift_tests
+  SOURCES building_point_subset_test.cc
+  DEPENDS aerial_lift_lift aerial_lift_analytics aerial_lift_pointcloud)
