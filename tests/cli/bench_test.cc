@@ -1,10 +1,12 @@
 // `bench train` on the tiny synthetic city, a few iterations: the reference and the default field,
-// the configuration overrides taking effect, the test-PSNR curve, and a missing --config file.
-// (It checks the benchmark runs and reports; the figures themselves are not tested.)
+// the configuration overrides taking effect, the test-PSNR curve, and a missing --config file;
+// `bench export` on a small streamed city. (They check the benchmarks run and report; the figures
+// themselves are not tested.)
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -54,6 +56,26 @@ TEST(BenchTrain, AMissingConfigFileIsAOneLineError) {
   EXPECT_NE(result.exit_code, 0);
   EXPECT_NE(result.err.find("/nonexistent/config.json"), std::string::npos) << result.err;
   EXPECT_EQ(testing::countLines(result.err), 1) << result.err;
+}
+
+TEST(BenchExport, StreamsTheCityThroughEveryWriterAndLeavesNoFiles) {
+  testing::TempDir dir;
+  const testing::CommandResult result =
+      runAerialLift({"--quiet", "bench", "export", "--points", "20000", "--chunk", "3000", "--draco-points", "5000",
+                     "--folder", dir.path().string(), "--json"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json r = nlohmann::json::parse(result.out);
+  EXPECT_EQ(r["points"], 20000);
+  for (const char* stage : {"enu_to_utm", "las", "ply", "pipeline_las", "draco"})
+    EXPECT_GT(r["stages"][stage]["points_per_second"].get<double>(), 0.0) << stage;
+  // LAS 1.4 format 7 with the two extra bytes fields: 36 + 5 bytes a point, and the header and VLRs.
+  const auto las_bytes = r["stages"]["las"]["bytes"].get<std::uint64_t>();
+  EXPECT_GT(las_bytes, 41u * 20000u);
+  EXPECT_LT(las_bytes, 41u * 20000u + 16384u);
+  EXPECT_EQ(r["stages"]["las"]["bytes"], r["stages"]["pipeline_las"]["bytes"]);
+  EXPECT_EQ(r["stages"]["draco"]["points"], 5000);
+  EXPECT_LE(r["peak_rss_mb_streaming"].get<double>(), r["peak_rss_mb"].get<double>());
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << "the benchmark's files are removed";
 }
 
 }  // namespace
