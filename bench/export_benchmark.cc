@@ -11,6 +11,7 @@
 
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/parallel.h"
+#include "aerial_lift/core/scratch_path.h"
 #include "aerial_lift/exporters/draco_point_writer.h"
 #include "aerial_lift/exporters/las_writer.h"
 #include "aerial_lift/exporters/ply_point_writer.h"
@@ -179,26 +180,13 @@ class StageTimer {
   double seconds_ = 0.0;
 };
 
-// Removes the benchmark's folder however the benchmark ends.
-class ScratchFolder {
- public:
-  explicit ScratchFolder(const std::filesystem::path& parent)
-      : path_(parent / ("aerial_lift_bench_export_" + std::to_string(getpid()))) {
-    std::error_code error;
-    std::filesystem::create_directories(path_, error);
-    if (error) throw fileError(path_, "cannot be created: " + error.message());
-  }
-  ~ScratchFolder() {
-    std::error_code error;
-    std::filesystem::remove_all(path_, error);
-  }
-  ScratchFolder(const ScratchFolder&) = delete;
-  ScratchFolder& operator=(const ScratchFolder&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+// The benchmark's folder, made now and removed however the benchmark ends.
+std::filesystem::path madeFolder(const std::filesystem::path& path) {
+  std::error_code error;
+  std::filesystem::create_directories(path, error);
+  if (error) throw fileError(path, "cannot be created: " + error.message());
+  return path;
+}
 
 nlohmann::json rate(double elapsed, std::uint64_t points) {
   return {{"seconds", elapsed}, {"points_per_second", elapsed > 0 ? points / elapsed : 0.0}};
@@ -222,8 +210,9 @@ nlohmann::json runExportBenchmark(const ExportBenchmarkOptions& options) {
   const Georeference georeference = Georeference::atOrigin(22.5431, 113.9366, 0.0);
   const Crs utm = georeference.defaultCrs();
   const CrsTransform transform(georeference, utm);
-  const ScratchFolder scratch(options.folder.empty() ? std::filesystem::temp_directory_path()
-                                                     : options.folder);
+  const ScratchPath scratch(
+      madeFolder((options.folder.empty() ? std::filesystem::temp_directory_path() : options.folder) /
+                 ("aerial_lift_bench_export_" + std::to_string(getpid()))));
   const std::uint64_t n = options.points;
   const std::uint64_t draco_points = std::min(n, options.draco_points);
 

@@ -55,16 +55,11 @@ SynthPreset synthPreset(const std::string& name) {
     p.sparse_points_per_view = 400;
     p.dense_stride = 3;
   } else if (name == "large") {
-    // The scale of the paper's largest UrbanBIS scenes (999 photos over up to 550 m x 530 m): 990
-    // photos of medium's size over about 780 m x 770 m, for surveys in blocks.
-    p.width = 640, p.height = 480;
-    p.altitude = 140.0;
+    // The scale of the paper's largest UrbanBIS scenes (999 photos over up to 550 m x 530 m): medium's
+    // photos and city over about 780 m x 770 m, 990 photos, for surveys in blocks.
+    p = synthPreset("medium");
+    p.name = name;
     p.flight_lines = 11, p.stations_per_line = 18;
-    p.max_building_height = 80.0;
-    p.terrain_slope = 0.006;
-    p.central_block = 86.0;
-    p.sparse_points_per_view = 400;
-    p.dense_stride = 3;
   } else {
     throw Error("unknown preset \"" + name + "\" (expected tiny, small, medium or large)");
   }

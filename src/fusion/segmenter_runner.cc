@@ -5,6 +5,7 @@
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/image_io.h"
 #include "aerial_lift/core/progress.h"
+#include "aerial_lift/core/scratch_path.h"
 #include "aerial_lift/core/subprocess.h"
 
 namespace aerial_lift {
@@ -16,15 +17,6 @@ void replaceAll(std::string& text, const std::string& from, const std::string& t
     text.replace(pos, from.size(), to);
 }
 
-// Removes the scratch folder when the run ends, however it ends.
-struct ScratchFolder {
-  fs::path path;
-  ~ScratchFolder() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
 }  // namespace
 
 void runLabelCommand(const std::string& what, const std::string& command, const std::vector<SegmenterCamera>& cameras,
@@ -32,8 +24,8 @@ void runLabelCommand(const std::string& what, const std::string& command, const 
                      const std::function<void(const fs::path& out)>& read) {
   if (command.find("{in}") == std::string::npos || command.find("{out}") == std::string::npos)
     throw Error(what + " command \"" + command + "\" must contain {in} and {out}");
-  ScratchFolder scratch{scratch_parent / (".segmenter-" + std::to_string(getpid()))};
-  const fs::path in = scratch.path / "in", out = scratch.path / "out";
+  const ScratchPath scratch(scratch_parent / (".segmenter-" + std::to_string(getpid())));
+  const fs::path in = scratch.path() / "in", out = scratch.path() / "out";
   fs::create_directories(in);
   fs::create_directories(out);
   for (std::size_t k = 0; k < cameras.size(); ++k) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "aerial_lift/core/progress.h"
+#include "aerial_lift/core/scratch_path.h"
 #include "aerial_lift/densify/field_dense_cloud.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/field/trained_fields.h"
@@ -22,15 +23,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::size_t kChunkPoints = std::size_t{1} << 16;
-
-// A file that is removed when this goes out of scope, however the scope ends.
-struct ScratchFile {
-  fs::path path;
-  ~ScratchFile() {
-    std::error_code ignored;
-    fs::remove(path, ignored);
-  }
-};
 
 // The cloud to label: the one asked for, the scene's dense cloud, else the field's (densify).
 std::string cloudToLabel(const Scene& scene, const Run& run, const std::string& points_file) {
@@ -59,10 +51,10 @@ QueryStatistics queryRun(const Scene& scene, Run& run, const std::string& points
 BuildingCleanupStatistics writeLabelledCloud(const Scene& scene, Run& run, PointSource& labelled,
                                              const BuildingCleanupOptions& cleanup_options) {
   const fs::path out = labelledPointsPath(run);
-  const ScratchFile as_labelled{out.parent_path() / "labelled.unclean.ply"};
+  const ScratchPath as_labelled(out.parent_path() / "labelled.unclean.ply");
   BuildingPointSubset buildings(scene.classes().building());
   {
-    PlyPointWriter writer = labelledPointsWriter(as_labelled.path, labelled.count(), labelled.hasNormals(), labelled.hasColors());
+    PlyPointWriter writer = labelledPointsWriter(as_labelled.path(), labelled.count(), labelled.hasNormals(), labelled.hasColors());
     PointChunk chunk;
     for (std::uint64_t first = 0; labelled.read(kChunkPoints, chunk); first += chunk.size()) {
       buildings.collect(chunk, first);
@@ -79,7 +71,7 @@ BuildingCleanupStatistics writeLabelledCloud(const Scene& scene, Run& run, Point
   } else {
     cleanup = cleanBuildingIds(buildings.points(), scene.classes().building(), cleanup_options);
   }
-  PlyReader reader(as_labelled.path);
+  PlyReader reader(as_labelled.path());
   PlyPointWriter writer = labelledPointsWriter(out, reader.count(), reader.hasNormals(), reader.hasColors());
   PointChunk chunk;
   for (std::uint64_t first = 0; reader.read(kChunkPoints, chunk); first += chunk.size()) {
