@@ -45,6 +45,17 @@ const std::vector<BuildingAttribute>& buildingAttributes() {
       {"centroid_lat", AttributeType::Real, "WGS 84 latitude of the footprint centroid (degrees)"},
       {"centroid_lon", AttributeType::Real, "WGS 84 longitude of the footprint centroid (degrees)"},
       {"roof_type", AttributeType::Text, "flat, slanted or multiple"},
+      {"rmse_lod12", AttributeType::Real, "RMS distance of the roof points to the LoD1.2 solid (m)"},
+      {"rmse_lod22", AttributeType::Real, "RMS distance of the roof points to the LoD2.2 solid (m; none: no LoD2.2)"},
+      {"validity_lod12", AttributeType::Text, "valid, or the first problem of the LoD1.2 solid (closed, manifold, oriented, not self-intersecting)"},
+      {"validity_lod22", AttributeType::Text, "the same for the LoD2.2 solid (none: no LoD2.2)"},
+      {"roof_nodata_fraction", AttributeType::Real, "share of the footprint without roof points (0-1)"},
+      {"mean_confidence", AttributeType::Real, "mean confidence of its points' labels (0-1)"},
+      {"n_photos", AttributeType::Integer, "photos that see at least half its roof (none: not a photo survey)"},
+      {"walls_seen_fraction", AttributeType::Real, "share of its wall area seen in at least two photos (0-1; none: not a photo survey)"},
+      {"in_survey_area", AttributeType::Integer, "1 inside the survey area, 0 outside (none: no survey area)"},
+      {"quality", AttributeType::Text, "complete, partial or unreliable"},
+      {"quality_notes", AttributeType::Text, "why it is not complete"},
   };
   return attributes;
 }
@@ -52,7 +63,8 @@ const std::vector<BuildingAttribute>& buildingAttributes() {
 std::vector<AttributeValue> buildingAttributeValues(const Building& building,
                                                     const CrsTransform& transform,
                                                     const Eigen::Vector2d& centroid_enu) {
-  constexpr double kMillimetre = 0.001, kNanodegree = 1e-9;
+  constexpr double kMillimetre = 0.001, kThousandth = 0.001, kNanodegree = 1e-9;
+  const BuildingQuality& q = building.quality;
   const auto vertical = [&](double z) {
     if (!std::isfinite(z)) return AttributeValue{};
     return real(transform.fromEnu(Eigen::Vector3d(centroid_enu.x(), centroid_enu.y(), z)).z(),
@@ -77,6 +89,17 @@ std::vector<AttributeValue> buildingAttributeValues(const Building& building,
       real(building.centroid.lat, kNanodegree),
       real(building.centroid.lon, kNanodegree),
       text(building.roof_type),
+      real(q.rmse_lod12_m, kMillimetre),
+      real(q.rmse_lod22_m, kMillimetre),
+      text(q.lod12_validity),
+      text(q.lod22_validity),
+      real(q.roof_nodata_fraction, kThousandth),
+      real(q.mean_confidence, kThousandth),
+      q.photos ? AttributeValue{static_cast<std::int64_t>(*q.photos)} : AttributeValue{},
+      q.walls_seen_fraction ? real(*q.walls_seen_fraction, kThousandth) : AttributeValue{},
+      q.in_survey_area ? AttributeValue{static_cast<std::int64_t>(*q.in_survey_area ? 1 : 0)} : AttributeValue{},
+      text(q.grade),
+      text(q.notes),
   };
 }
 

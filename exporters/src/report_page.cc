@@ -21,11 +21,22 @@ h2 { font-size: 16px; margin: 0 0 12px; }
 .figure .value { font-size: 20px; font-weight: bold; }
 .figure .value.long { font-size: 15px; padding-top: 4px; }
 .figure .label { color: var(--muted); font-size: 12px; }
-.metrics { display: grid; grid-template-columns: repeat(auto-fill, minmax(220px, 1fr)); gap: 4px 24px; }
-.metrics div { display: flex; justify-content: space-between; border-bottom: 1px dotted var(--line);
-               padding: 3px 0; }
-.metrics .key { color: var(--muted); }
-.metrics .val { font-variant-numeric: tabular-nums; font-weight: bold; }
+.metrics h3 { font-size: 14px; margin: 14px 0 6px; }
+.metrics h3:first-child { margin-top: 0; }
+.metrics .table-wrap { max-height: none; }
+.metrics table { width: auto; min-width: 60%; }
+.metrics td.label, .metrics th.label { text-align: left; }
+.metrics details { margin-top: 14px; }
+.metrics details td { white-space: normal; overflow-wrap: anywhere; }
+.metrics summary { cursor: pointer; color: var(--muted); }
+.toggle { display: inline-flex; gap: 0; margin-left: 12px; vertical-align: 1px; }
+.toggle button { font: inherit; font-size: 12px; padding: 2px 10px; border: 1px solid var(--line);
+                 background: #fff; color: var(--ink); cursor: pointer; }
+.toggle button:first-child { border-radius: 4px 0 0 4px; }
+.toggle button:last-child { border-radius: 0 4px 4px 0; border-left: none; }
+.toggle button[aria-pressed="true"] { background: var(--accent); border-color: var(--accent); color: #fff; }
+path.survey-area { fill: none; stroke: #2f6fb3; stroke-width: 1.5; stroke-dasharray: 6 4; pointer-events: none; }
+td a { color: var(--accent); }
 .row { display: grid; grid-template-columns: minmax(0, 3fr) minmax(0, 2fr); gap: 18px; }
 .row .card { margin-top: 18px; }
 svg text { font-family: inherit; fill: var(--ink); }
@@ -97,6 +108,13 @@ const char* const kScript = R"JS(
     if (!finite(h)) return '#c4c9d2';
     return rampColor(heightMax > heightMin ? (h - heightMin) / (heightMax - heightMin) : 0.5);
   }
+  const QUALITY_COLORS = { complete: '#2e9e5b', partial: '#f0a030', unreliable: '#d64545' };
+  let colourBy = 'height';
+  function buildingColor(b) {
+    if (colourBy === 'quality') return QUALITY_COLORS[b.attributes.quality] || '#c4c9d2';
+    return heightColor(b.attributes.height);
+  }
+  const swatches = new Map();
 
   function formatCell(value, column) {
     if (value === null || value === undefined) return '\u2014';
@@ -124,8 +142,13 @@ const char* const kScript = R"JS(
       const t = b.attributes.roof_type || 'unknown';
       roofTypes[t] = (roofTypes[t] || 0) + 1;
     }
+    const grades = { complete: 0, partial: 0, unreliable: 0 };
+    for (const b of buildings) if (b.attributes.quality in grades) grades[b.attributes.quality] += 1;
     const figures = [
       ['Buildings', number(buildings.length, 0)],
+      ['Complete', number(grades.complete, 0)],
+      ['Partial', number(grades.partial, 0)],
+      ['Unreliable', number(grades.unreliable, 0)],
       ['Footprint area', number(sum(values('footprint_area_m2')), 0) + ' m\u00b2'],
       ['Roof area', number(sum(values('roof_area_m2')), 0) + ' m\u00b2'],
       ['Volume', number(sum(values('volume_m3')), 0) + ' m\u00b3'],
@@ -135,6 +158,8 @@ const char* const kScript = R"JS(
       ['Points', number(sum(values('n_points')), 0)],
       ['Roof types', Object.entries(roofTypes).map(([k, v]) => k + ' ' + v).join(', ') || '\u2014'],
     ];
+    if (data.survey && data.survey.area.length)
+      figures.push(['Left out at the survey edge', number(data.survey.left_out, 0)]);
     for (const [label, value] of figures) {
       const figure = element('div', { class: 'figure' });
       figure.appendChild(element('div', { class: value.length > 12 ? 'value long' : 'value' }, value));
@@ -143,6 +168,56 @@ const char* const kScript = R"JS(
     }
   }
 
+  // The evaluation as the paper's tables: semantic IoU per class, panoptic quality with its parts,
+  // the inventory against the true buildings, the radiance field; every other figure in a list.
+  const CLASS_ORDER = ['building', 'ground', 'tree', 'car'];
+  const SEMANTIC_ROWS = [
+    ['Raw labels (test views)', 'raw_labels.semantic_test_views'],
+    ['Fused labels (test views)', 'fused_labels.semantic_test_views'],
+    ['Semantic field (test views)', 'fields.semantic'],
+    ['Dense points (3-D)', 'points.semantic'],
+  ];
+  const PANOPTIC_ROWS = [
+    ['Raw SAM masks (test views)', 'raw_labels.sam_pq_test_views'],
+    ['Grouped masks (all views)', 'grouped_labels.groups'],
+    ['Instance field (test views)', 'fields.instance_pq'],
+    ['Dense points, buildings (3-D)', 'points.building_pq'],
+  ];
+  const BUILDING_ROWS = [
+    ['True buildings in the survey area', 'buildings.true_buildings_in_survey_area', 0],
+    ['of them present (half the footprint listed)', 'buildings.true_buildings_present', 0],
+    ['of them matched by their points (IoU > 0.5)', 'buildings.matched', 0],
+    ['Buildings in the inventory', 'buildings.inventory_buildings', 0],
+    ['Left out at the survey edge', 'buildings.inventory_left_out_at_the_survey_edge', 0],
+    ['Median footprint IoU', 'buildings.median_footprint_iou', 3],
+    ['Median |height error| (m)', 'buildings.median_abs_height_error_m', 2],
+    ['Median |area error| (%)', 'buildings.median_abs_area_error_pct', 1],
+    ['Median |volume error| (%)', 'buildings.median_abs_volume_error_pct', 1],
+  ];
+  const FIELD_ROWS = [
+    ['PSNR, test views (dB)', 'fields.psnr', 2],
+    ['SSIM, test views', 'fields.ssim', 3],
+    ['Median |depth error| (m)', 'fields.depth_median_abs_error_m', 2],
+  ];
+  function lookup(path) {
+    let value = data.metrics;
+    for (const key of path.split('.')) {
+      if (value === null || typeof value !== 'object' || !(key in value)) return undefined;
+      value = value[key];
+    }
+    return value;
+  }
+  const shown = new Set();
+  function take(path) {
+    const value = lookup(path);
+    if (value === undefined) return undefined;
+    if (value !== null && typeof value === 'object' && !Array.isArray(value)) {
+      for (const [key] of flatten(value, path, [])) shown.add(key);
+    } else {
+      shown.add(path);
+    }
+    return value;
+  }
   function flatten(object, prefix, rows) {
     for (const [key, value] of Object.entries(object)) {
       const name = prefix ? prefix + '.' + key : key;
@@ -151,20 +226,75 @@ const char* const kScript = R"JS(
     }
     return rows;
   }
-  function renderMetrics() {
-    const rows = flatten(data.metrics || {}, '', []);
+  const figureText = (value, decimals) => finite(value) ? number(value, decimals) : '\u2014';
+  function metricsTable(container, title, headings, rows) {
     if (!rows.length) return;
-    const card = document.getElementById('metrics-card');
-    card.hidden = false;
+    container.appendChild(element('h3', {}, title));
+    const wrap = element('div', { class: 'table-wrap' });
+    const table = element('table', { class: 'metrics-table' });
+    const head = element('tr');
+    headings.forEach((h, i) => head.appendChild(element('th', { class: i ? '' : 'label' }, h)));
+    table.appendChild(head);
+    for (const cells of rows) {
+      const row = element('tr');
+      cells.forEach((c, i) => row.appendChild(element('td', { class: i ? '' : 'label' }, c)));
+      table.appendChild(row);
+    }
+    wrap.appendChild(table);
+    container.appendChild(wrap);
+  }
+  function renderMetrics() {
+    if (!flatten(data.metrics || {}, '', []).length) return;
+    document.getElementById('metrics-card').hidden = false;
     const container = document.getElementById('metrics');
-    for (const [key, value] of rows) {
-      const row = element('div');
-      row.appendChild(element('span', { class: 'key' }, key));
+    const semantic = SEMANTIC_ROWS.map(([label, path]) => [label, take(path)]).filter(([, v]) => v && typeof v === 'object');
+    const classes = CLASS_ORDER.slice();
+    for (const [, v] of semantic)
+      for (const name of Object.keys(v.class_iou || {})) if (!classes.includes(name)) classes.push(name);
+    const usedClasses = classes.filter((c) => semantic.some(([, v]) => v.class_iou && c in v.class_iou));
+    metricsTable(container, 'Semantic segmentation: IoU per class (%)', ['', ...usedClasses, 'mIoU', 'accuracy'],
+                 semantic.map(([label, v]) => [label, ...usedClasses.map((c) => figureText((v.class_iou || {})[c], 1)),
+                                                figureText(v.miou, 1), figureText(v.accuracy, 1)]));
+    const panoptic = PANOPTIC_ROWS.map(([label, path]) => [label, take(path)]).filter(([, v]) => v && typeof v === 'object');
+    metricsTable(container, 'Building instances: panoptic quality (%)', ['', 'PQ', 'SQ', 'RQ', 'TP', 'FP', 'FN'],
+                 panoptic.map(([label, v]) => [label, figureText(v.pq, 1), figureText(v.sq, 1), figureText(v.rq, 1),
+                                                figureText(v.true_positives, 0), figureText(v.false_positives, 0),
+                                                figureText(v.false_negatives, 0)]));
+    const single = (rows) => rows.map(([label, path, decimals]) => [label, take(path), decimals])
+                                 .filter(([, v]) => v !== undefined)
+                                 .map(([label, v, decimals]) => [label, figureText(v, decimals)]);
+    metricsTable(container, 'Inventory against the true buildings', ['', 'value'], single(BUILDING_ROWS));
+    metricsTable(container, 'Radiance field', ['', 'value'], single(FIELD_ROWS));
+    const rest = flatten(data.metrics, '', []).filter(([key]) => !shown.has(key));
+    if (!rest.length) return;
+    const details = element('details');
+    details.appendChild(element('summary', {}, 'All other figures (' + rest.length + ')'));
+    const table = element('table', { class: 'metrics-table' });
+    for (const [key, value] of rest) {
+      const row = element('tr');
+      row.appendChild(element('td', { class: 'label' }, key));
       const text = finite(value) ? (Number.isInteger(value) ? String(value) : value.toPrecision(4))
                                  : Array.isArray(value) ? value.join(', ') : String(value);
-      row.appendChild(element('span', { class: 'val' }, text));
-      container.appendChild(row);
+      row.appendChild(element('td', {}, text));
+      table.appendChild(row);
     }
+    details.appendChild(table);
+    container.appendChild(details);
+  }
+
+  // The number of evaluation cells whose text does not fit their box, and of tables wider than their
+  // card, as body[data-metrics-overflow] (read by the tests).
+  function checkMetricsLayout() {
+    const card = document.getElementById('metrics-card');
+    let overflowing = 0;
+    if (!card.hidden) {
+      for (const details of card.querySelectorAll('details')) details.open = true;
+      for (const cell of card.querySelectorAll('td, th')) if (cell.scrollWidth > cell.clientWidth + 1) ++overflowing;
+      for (const table of card.querySelectorAll('table'))
+        if (table.getBoundingClientRect().right > card.getBoundingClientRect().right + 1) ++overflowing;
+      for (const details of card.querySelectorAll('details')) details.open = false;
+    }
+    document.body.dataset.metricsOverflow = String(overflowing);
   }
 
   function renderSkippedFootprints() {
@@ -207,8 +337,9 @@ const char* const kScript = R"JS(
       return;
     }
     let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
-    for (const b of buildings)
-      for (const polygon of b.footprint)
+    const surveyArea = data.survey ? data.survey.area : [];
+    for (const polygons of [...buildings.map((b) => b.footprint), surveyArea])
+      for (const polygon of polygons)
         for (const [x, y] of polygon[0]) {
           minX = Math.min(minX, x); maxX = Math.max(maxX, x);
           minY = Math.min(minY, y); maxY = Math.max(maxY, y);
@@ -228,13 +359,22 @@ const char* const kScript = R"JS(
       for (const polygon of b.footprint)
         for (const ring of polygon)
           d += 'M' + ring.map(([x, y]) => sx(x) + ' ' + sy(y)).join('L') + 'Z';
-      const path = svgElement('path', { class: 'footprint', d, fill: heightColor(b.attributes.height),
+      const path = svgElement('path', { class: 'footprint', d, fill: buildingColor(b),
                                         'data-building-id': String(id) });
       const h = b.attributes.height;
-      path.appendChild(svgElement('title', {}, 'Building ' + id + (finite(h) ? ': ' + h.toFixed(1) + ' m' : '')));
+      path.appendChild(svgElement('title', {}, 'Building ' + id + (finite(h) ? ': ' + h.toFixed(1) + ' m' : '') +
+                                               (b.attributes.quality ? ', ' + b.attributes.quality : '')));
       path.addEventListener('click', () => select(id, true));
       mapPaths.set(id, path);
       svg.appendChild(path);
+    }
+    if (surveyArea.length) {
+      let d = '';
+      for (const polygon of surveyArea)
+        for (const ring of polygon) d += 'M' + ring.map(([x, y]) => sx(x) + ' ' + sy(y)).join('L') + 'Z';
+      const outline = svgElement('path', { class: 'survey-area', d });
+      outline.appendChild(svgElement('title', {}, 'Survey area'));
+      svg.appendChild(outline);
     }
     // Scale bar, bottom left; grid north, top right.
     const bar = niceLength(spanX / 4);
@@ -247,11 +387,45 @@ const char* const kScript = R"JS(
     arrow.appendChild(svgElement('text', { x: 0, y: 34, 'font-size': 11, 'text-anchor': 'middle' }, 'N'));
     svg.appendChild(arrow);
     container.appendChild(svg);
+    renderToggle();
     renderLegend();
+  }
+
+  // Colour by height or by quality: the map, the table's swatches and the legend follow.
+  function renderToggle() {
+    const toggle = document.getElementById('colour-toggle');
+    for (const [mode, label] of [['height', 'Height'], ['quality', 'Quality']]) {
+      const button = element('button', { type: 'button', 'data-colour-by': mode,
+                                         'aria-pressed': String(mode === colourBy) }, label);
+      button.addEventListener('click', () => {
+        colourBy = mode;
+        for (const other of toggle.children) other.setAttribute('aria-pressed', String(other === button));
+        for (const b of buildings) {
+          const id = b.attributes.building_id;
+          if (mapPaths.has(id)) mapPaths.get(id).setAttribute('fill', buildingColor(b));
+          if (swatches.has(id)) swatches.get(id).style.background = buildingColor(b);
+        }
+        document.getElementById('map-title').textContent = 'Footprints by ' + mode;
+        renderLegend();
+      });
+      toggle.appendChild(button);
+    }
   }
 
   function renderLegend() {
     const container = document.getElementById('legend');
+    container.replaceChildren();
+    if (colourBy === 'quality') {
+      const svg = svgElement('svg', { id: 'quality-legend', viewBox: '0 0 420 24', width: 420, height: 24 });
+      let x = 0;
+      for (const [grade, colour] of Object.entries(QUALITY_COLORS)) {
+        svg.appendChild(svgElement('rect', { x, y: 5, width: 14, height: 14, fill: colour, stroke: '#5b6577', 'stroke-width': 0.5 }));
+        svg.appendChild(svgElement('text', { x: x + 20, y: 17, 'font-size': 12 }, grade));
+        x += 110;
+      }
+      container.appendChild(svg);
+      return;
+    }
     const width = 420, barWidth = 300;
     const svg = svgElement('svg', { id: 'height-legend', viewBox: '0 0 ' + width + ' 46', width: width,
                                     height: 46 });
@@ -354,12 +528,20 @@ const char* const kScript = R"JS(
           row = element('tr', { 'data-building-id': String(id) });
           for (const column of columns) {
             const cell = element('td', { class: column.type === 'text' ? 'text' : '' });
+            const text = document.createTextNode(formatCell(b.attributes[column.name], column));
             if (column.name === 'building_id') {
               const swatch = element('span', { class: 'swatch' });
-              swatch.style.background = heightColor(b.attributes.height);
+              swatch.style.background = buildingColor(b);
+              swatches.set(id, swatch);
               cell.appendChild(swatch);
             }
-            cell.appendChild(document.createTextNode(formatCell(b.attributes[column.name], column)));
+            if (column.name === 'building_id' && b.mesh) {
+              const link = element('a', { href: b.mesh, title: 'Mesh of building ' + id });
+              link.appendChild(text);
+              cell.appendChild(link);
+            } else {
+              cell.appendChild(text);
+            }
             row.appendChild(cell);
           }
           row.addEventListener('mouseenter', () => select(id, false));
@@ -384,6 +566,7 @@ const char* const kScript = R"JS(
   renderHistogram('area-histogram', 'footprint_area_m2', 'Footprint area (m\u00b2)');
   renderTable();
   renderSkippedFootprints();
+  checkMetricsLayout();
 })();
 )JS";
 
@@ -412,13 +595,15 @@ std::string reportPage(const std::string& title, const std::string& data_json) {
          "<section class=\"card\"><h2>Summary</h2><div class=\"figures\" id=\"summary\"></div></section>\n" +
          "<section class=\"card\" id=\"metrics-card\" hidden><h2>Evaluation</h2>"
          "<div class=\"metrics\" id=\"metrics\"></div></section>\n" +
-         "<div class=\"row\">\n<section class=\"card\"><h2>Footprints by height</h2><div id=\"map\"></div>"
+         "<div class=\"row\">\n<section class=\"card\"><h2><span id=\"map-title\">Footprints by height</span>"
+         "<span class=\"toggle\" id=\"colour-toggle\"></span></h2><div id=\"map\"></div>"
          "<div id=\"legend\"></div><p class=\"note\">Map in the output CRS; heights above ground, "
-         "areas and volumes in true ground metres.</p></section>\n"
+         "areas and volumes in true ground metres; dashed: the survey area.</p></section>\n"
          "<div><section class=\"card\" id=\"height-histogram\"></section>"
          "<section class=\"card\" id=\"area-histogram\"></section></div>\n</div>\n" +
          "<section class=\"card\"><h2>Buildings</h2><p class=\"note\">Click a column to sort; "
-         "ground_z and roof_z_* are heights of the CRS's vertical (ellipsoidal for UTM).</p>"
+         "ground_z and roof_z_* are heights of the CRS's vertical (ellipsoidal for UTM); a building id links "
+         "to its mesh where the meshes were exported beside the report.</p>"
          "<div class=\"table-wrap\"><table id=\"inventory-table\"></table></div></section>\n" +
          "<section class=\"card\" id=\"skipped-card\" hidden><h2>Official footprints without a building</h2>"
          "<div class=\"table-wrap\"><table id=\"skipped-table\"></table></div></section>\n" +

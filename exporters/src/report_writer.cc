@@ -4,6 +4,7 @@
 #include <ctime>
 
 #include "aerial_lift/core/atomic_file.h"
+#include "aerial_lift/geo/crs_transform.h"
 #include "aerial_lift/exporters/projected_building.h"
 #include "report_page.h"
 
@@ -61,6 +62,25 @@ nlohmann::json skippedFootprints(const BuildingInventory& inventory) {
   return skipped;
 }
 
+// The survey area in the output CRS relative to `origin` (its outline only: the map draws it).
+nlohmann::json surveyJson(const BuildingExportContext& context, const Eigen::Vector2d& origin) {
+  const SurveyEdge& survey = context.inventory.survey;
+  const CrsTransform transform(context.georeference, context.crs);
+  const auto projected = [&](const Ring& ring) {
+    std::vector<Eigen::Vector3d> points;
+    for (const Eigen::Vector2d& p : ring.points) points.emplace_back(p.x(), p.y(), 0.0);
+    transform.fromEnu(points);
+    return ringJson(points, origin);
+  };
+  nlohmann::json area = nlohmann::json::array();
+  for (const Polygon& part : survey.area) {
+    nlohmann::json rings = nlohmann::json::array({projected(part.outer)});
+    for (const Ring& hole : part.holes) rings.push_back(projected(hole));
+    area.push_back(rings);
+  }
+  return {{"area", area}, {"source", survey.source}, {"within", survey.within}, {"left_out", survey.left_out}};
+}
+
 }  // namespace
 
 void writeReport(const std::filesystem::path& path, const BuildingExportContext& context) {
@@ -82,9 +102,11 @@ void writeReport(const std::filesystem::path& path, const BuildingExportContext&
       for (const auto& hole : part.holes) rings.push_back(ringJson(hole, origin));
       footprint.push_back(rings);
     }
+    const std::string mesh = "meshes/building_" + std::to_string(building.source->id) + ".obj";
     features.push_back({{"attributes", attributesJson(building.attributes)},
                         {"lod22", building.lod22.has_value()},
-                        {"footprint", footprint}});
+                        {"footprint", footprint},
+                        {"mesh", std::filesystem::exists(path.parent_path() / mesh) ? nlohmann::json(mesh) : nlohmann::json()}});
   }
   const nlohmann::json data = {
       {"run_id", context.run_id},
@@ -95,6 +117,7 @@ void writeReport(const std::filesystem::path& path, const BuildingExportContext&
       {"columns", columns},
       {"buildings", features},
       {"skipped_footprints", skippedFootprints(context.inventory)},
+      {"survey", surveyJson(context, origin)},
       {"metrics", context.metrics.is_object() ? context.metrics : nlohmann::json::object()}};
   const std::string title =
       "Building inventory" + (context.run_id.empty() ? std::string() : " \u2014 " + context.run_id);

@@ -1,7 +1,6 @@
 #include "aerial_lift/analytics/building_analysis.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/convex_hull_2.h>
 #include <CGAL/pca_estimate_normals.h>
 #include <CGAL/property_map.h>
 
@@ -12,6 +11,7 @@
 #include <map>
 #include <optional>
 
+#include "aerial_lift/analytics/building_quality.h"
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/progress.h"
 #include "outline_regularisation.h"
@@ -44,14 +44,9 @@ std::vector<Eigen::Vector3f> estimatedNormals(const std::vector<Eigen::Vector3d>
 }
 
 MultiPolygon convexHullOf(const MultiPolygon& footprint) {
-  std::vector<Kernel::Point_2> input, hull;
-  for (const Polygon& part : footprint)
-    for (const Eigen::Vector2d& p : part.outer.points) input.emplace_back(p.x(), p.y());
-  CGAL::convex_hull_2(input.begin(), input.end(), std::back_inserter(hull));
-  if (hull.size() < 3) return {};
-  Polygon polygon;
-  for (const Kernel::Point_2& p : hull) polygon.outer.points.emplace_back(p.x(), p.y());
-  return {polygon};
+  std::vector<Eigen::Vector2d> points;
+  for (const Polygon& part : footprint) points.insert(points.end(), part.outer.points.begin(), part.outer.points.end());
+  return convexHull(points);
 }
 
 double largestPartDirection(const MultiPolygon& footprint) {
@@ -200,10 +195,30 @@ class BuildingAnalyser {
     building.lod22 = lod22Mesh(building.footprint, building.ground_z, building.roof_z_max, planes, raster, roof,
                                largestPartDirection(building.footprint), options_.lod22);
     building.centroid = georeference_.enuToGeodetic({centre.x(), centre.y(), building.ground_z});
+    assessFromPoints(building, roof, spacing, indices);
     return building;
   }
 
  private:
+  // The quality figures the building's own points give; graded (without the survey's figures).
+  void assessFromPoints(Building& building, const std::vector<Eigen::Vector3d>& roof, double spacing,
+                        const std::vector<std::size_t>& indices) const {
+    BuildingQuality& q = building.quality;
+    q.rmse_lod12_m = meshRmse(building.lod12, roof);
+    q.lod12_validity = meshValidity(building.lod12);
+    if (building.lod22) {
+      q.rmse_lod22_m = meshRmse(*building.lod22, roof);
+      q.lod22_validity = meshValidity(*building.lod22);
+    }
+    q.roof_nodata_fraction = roofNodataFraction(building.footprint, roof, spacing, options_.raster.cell_m);
+    if (points_.confidences.size() == points_.size() && !indices.empty()) {
+      double sum = 0.0;
+      for (std::size_t i : indices) sum += points_.confidences[i];
+      q.mean_confidence = sum / (255.0 * static_cast<double>(indices.size()));
+    }
+    gradeQuality(building, options_.quality);
+  }
+
   // The ground percentile in the buffer, widened where it holds no ground point; else the foot
   // of the building's own points.
   double groundHeight(const MultiPolygon& footprint, const std::vector<Eigen::Vector3d>& positions) const {

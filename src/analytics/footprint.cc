@@ -1,8 +1,5 @@
 #include "aerial_lift/analytics/footprint.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/convex_hull_2.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -81,17 +78,6 @@ void separateTouchingRings(MultiPolygon& footprint, double gap) {
       if (inward.norm() > 1e-9) ring.points[i] += gap * inward.normalized();
     }
   }
-}
-
-MultiPolygon convexHull(const std::vector<Eigen::Vector2d>& points) {
-  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  std::vector<Kernel::Point_2> input, hull;
-  for (const Eigen::Vector2d& p : points) input.emplace_back(p.x(), p.y());
-  CGAL::convex_hull_2(input.begin(), input.end(), std::back_inserter(hull));
-  if (hull.size() < 3) return {};
-  Polygon polygon;
-  for (const Kernel::Point_2& p : hull) polygon.outer.points.emplace_back(p.x(), p.y());
-  return {polygon};
 }
 
 // The part regularised when its outline is near-rectilinear and the result is acceptable, its

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "aerial_lift/core/atomic_file.h"
 #include "aerial_lift/core/error.h"
@@ -13,7 +14,7 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kType = "aerial_lift building inventory";
-constexpr int kVersion = 2;  // 2: footprint ids and skipped footprints
+constexpr int kVersion = 3;  // 2: footprint ids and skipped footprints; 3: quality figures, survey edge
 
 const char* surfaceName(SurfaceType surface) {
   switch (surface) {
@@ -38,13 +39,39 @@ json meshToJson(const BuildingMesh& mesh) {
   return {{"vertices", vertices}, {"triangles", triangles}, {"surfaces", surfaces}};
 }
 
-json buildingToJson(const Building& b) {
-  json footprint = json::array();
-  for (const Polygon& part : b.footprint) {
+json multiPolygonToJson(const MultiPolygon& polygons) {
+  json parts = json::array();
+  for (const Polygon& part : polygons) {
     json rings = json::array({ringToJson(part.outer)});
     for (const Ring& hole : part.holes) rings.push_back(ringToJson(hole));
-    footprint.push_back(rings);
+    parts.push_back(rings);
   }
+  return parts;
+}
+
+// NaN and absent figures are null.
+json figure(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+template <typename T>
+json figure(const std::optional<T>& value) {
+  return value ? json(*value) : json(nullptr);
+}
+
+json qualityToJson(const BuildingQuality& q) {
+  return {{"rmse_lod12_m", figure(q.rmse_lod12_m)},
+          {"rmse_lod22_m", figure(q.rmse_lod22_m)},
+          {"lod12_validity", q.lod12_validity},
+          {"lod22_validity", q.lod22_validity},
+          {"roof_nodata_fraction", figure(q.roof_nodata_fraction)},
+          {"mean_confidence", figure(q.mean_confidence)},
+          {"photos", figure(q.photos)},
+          {"walls_seen_fraction", figure(q.walls_seen_fraction)},
+          {"in_survey_area", figure(q.in_survey_area)},
+          {"grade", q.grade},
+          {"notes", q.notes}};
+}
+
+json buildingToJson(const Building& b) {
+  const json footprint = multiPolygonToJson(b.footprint);
   json planes = json::array();
   for (const RoofPlane& p : b.roof_planes)
     planes.push_back({{"plane", {p.plane[0], p.plane[1], p.plane[2], p.plane[3]}},
@@ -70,7 +97,8 @@ json buildingToJson(const Building& b) {
           {"roof_type", b.roof_type},
           {"roof_planes", planes},
           {"lod12", meshToJson(b.lod12)},
-          {"lod22", b.lod22 ? meshToJson(*b.lod22) : json(nullptr)}};
+          {"lod22", b.lod22 ? meshToJson(*b.lod22) : json(nullptr)},
+          {"quality", qualityToJson(b.quality)}};
 }
 
 // Reading: every accessor names what it reads in the error ("<source>: building 3: ...").
@@ -161,20 +189,61 @@ class Reader {
     return mesh;
   }
 
-  Building building(const json& value, const std::string& where) const {
-    Building b;
-    b.id = static_cast<std::uint32_t>(count(member(value, "id", where), where + ".id", std::numeric_limits<std::uint32_t>::max()));
-    b.footprint_id = text(member(value, "footprint_id", where), where + ".footprint_id");
-    const json& footprint = array(member(value, "footprint", where), where + ".footprint");
-    for (std::size_t p = 0; p < footprint.size(); ++p) {
-      const std::string at = where + ".footprint[" + std::to_string(p) + "]";
-      const json& rings = array(footprint[p], at);
+  MultiPolygon multiPolygon(const json& value, const std::string& where) const {
+    MultiPolygon polygons;
+    array(value, where);
+    for (std::size_t p = 0; p < value.size(); ++p) {
+      const std::string at = where + "[" + std::to_string(p) + "]";
+      const json& rings = array(value[p], at);
       if (rings.empty()) fail(at, "has no outer ring");
       Polygon polygon;
       polygon.outer = ring(rings[0], at + "[0]");
       for (std::size_t r = 1; r < rings.size(); ++r) polygon.holes.push_back(ring(rings[r], at + "[" + std::to_string(r) + "]"));
-      b.footprint.push_back(std::move(polygon));
+      polygons.push_back(std::move(polygon));
     }
+    return polygons;
+  }
+
+  // null is NaN.
+  double figure(const json& object, const char* key, const std::string& where) const {
+    const json& value = member(object, key, where);
+    return value.is_null() ? std::numeric_limits<double>::quiet_NaN() : number(value, where + "." + key);
+  }
+
+  BuildingQuality quality(const json& value, const std::string& where) const {
+    BuildingQuality q;
+    q.rmse_lod12_m = figure(value, "rmse_lod12_m", where);
+    q.rmse_lod22_m = figure(value, "rmse_lod22_m", where);
+    q.lod12_validity = text(member(value, "lod12_validity", where), where + ".lod12_validity");
+    q.lod22_validity = text(member(value, "lod22_validity", where), where + ".lod22_validity");
+    q.roof_nodata_fraction = figure(value, "roof_nodata_fraction", where);
+    q.mean_confidence = figure(value, "mean_confidence", where);
+    if (const json& photos = member(value, "photos", where); !photos.is_null())
+      q.photos = static_cast<int>(count(photos, where + ".photos", std::numeric_limits<int>::max()));
+    if (const double walls = figure(value, "walls_seen_fraction", where); std::isfinite(walls)) q.walls_seen_fraction = walls;
+    if (const json& inside = member(value, "in_survey_area", where); !inside.is_null()) {
+      if (!inside.is_boolean()) fail(where + ".in_survey_area", "is neither true, false nor null");
+      q.in_survey_area = inside.get<bool>();
+    }
+    q.grade = text(member(value, "grade", where), where + ".grade");
+    q.notes = text(member(value, "notes", where), where + ".notes");
+    return q;
+  }
+
+  SurveyEdge survey(const json& value, const std::string& where) const {
+    SurveyEdge survey;
+    survey.area = multiPolygon(member(value, "area", where), where + ".area");
+    survey.source = text(member(value, "source", where), where + ".source");
+    survey.within = text(member(value, "within", where), where + ".within");
+    survey.left_out = count(member(value, "left_out", where), where + ".left_out", std::numeric_limits<std::uint64_t>::max());
+    return survey;
+  }
+
+  Building building(const json& value, const std::string& where) const {
+    Building b;
+    b.id = static_cast<std::uint32_t>(count(member(value, "id", where), where + ".id", std::numeric_limits<std::uint32_t>::max()));
+    b.footprint_id = text(member(value, "footprint_id", where), where + ".footprint_id");
+    b.footprint = multiPolygon(member(value, "footprint", where), where + ".footprint");
     b.ground_z = number(value, "ground_z", where);
     b.roof_z_min = number(value, "roof_z_min", where);
     b.roof_z_50p = number(value, "roof_z_50p", where);
@@ -205,6 +274,7 @@ class Reader {
     b.lod12 = mesh(member(value, "lod12", where), where + ".lod12");
     const json& lod22 = member(value, "lod22", where);
     if (!lod22.is_null()) b.lod22 = mesh(lod22, where + ".lod22");
+    b.quality = quality(member(value, "quality", where), where + ".quality");
     return b;
   }
 
@@ -228,8 +298,11 @@ json inventoryToJson(const BuildingInventory& inventory) {
   json skipped = json::array();
   for (const SkippedFootprint& s : inventory.skipped)
     skipped.push_back({{"footprint_id", s.footprint_id}, {"points", s.points}, {"reason", s.reason}});
+  const SurveyEdge& survey = inventory.survey;
   return {{"type", kType}, {"version", kVersion}, {"frame", "ENU metres"}, {"buildings", buildings},
-          {"skipped_footprints", skipped}};
+          {"skipped_footprints", skipped},
+          {"survey", {{"area", multiPolygonToJson(survey.area)}, {"source", survey.source},
+                      {"within", survey.within}, {"left_out", survey.left_out}}}};
 }
 
 BuildingInventory inventoryFromJson(const json& value, const std::string& source_for_errors) {
@@ -246,6 +319,7 @@ BuildingInventory inventoryFromJson(const json& value, const std::string& source
   const json& skipped = reader.array(reader.member(value, "skipped_footprints", "inventory"), "inventory.skipped_footprints");
   for (std::size_t i = 0; i < skipped.size(); ++i)
     inventory.skipped.push_back(reader.skipped(skipped[i], "skipped footprint " + std::to_string(i)));
+  inventory.survey = reader.survey(reader.member(value, "survey", "inventory"), "inventory.survey");
   return inventory;
 }
 

@@ -13,6 +13,7 @@
 #include "aerial_lift/lift/labelled_points.h"
 #include "aerial_lift/lift/run_footprints.h"
 #include "aerial_lift/lift/run_frame.h"
+#include "aerial_lift/lift/run_survey_edge.h"
 #include "command.h"
 #include "run_inventory.h"
 
@@ -21,10 +22,11 @@ namespace {
 namespace fs = std::filesystem;
 
 struct AnalyseOptions {
-  std::string run, out, crs, class_map, footprints, footprint_id;
+  std::string run, out, crs, class_map, footprints, footprint_id, within = "survey";
   std::vector<std::string> points;
   bool forget_footprints = false;
   BuildingAnalysisOptions analysis;
+  SurveyEdgeRequest survey;
   BuildingCleanupOptions pieces{1.0, 150, 3.0};  // building ids from the class alone: 3-D pieces
 };
 
@@ -39,9 +41,11 @@ Run ingestPoints(const AnalyseOptions& o) {
   const ClassTable classes = ClassTable::defaults();
   ClassifiedCloud cloud = readClassifiedTiles({o.points.begin(), o.points.end()}, o.crs,
                                               LasClassMap::fromTable(classes, o.class_map));
-  // Footprints are applied here first too, so that a bad footprint source fails before the run is written.
+  // Footprints are applied here first too, and the survey area read, so that a bad source fails
+  // before the run is written.
   if (!o.footprints.empty())
     applyFootprints({o.footprints, o.footprint_id}, cloud.coverage, {*cloud.georeference, classes}, cloud.points);
+  if (!o.survey.area.empty()) readSurveyArea(o.survey.area, cloud.coverage, {*cloud.georeference, classes});
   nlohmann::json files = nlohmann::json::array();
   for (const ClassifiedTile& tile : cloud.tiles)
     files.push_back({{"path", fs::absolute(tile.path).lexically_normal().string()}, {"points", tile.points}, {"crs", tile.crs}});
@@ -101,6 +105,12 @@ void setupAnalyse(CLI::App& app, const GlobalOptions&) {
   command->add_option("--ground-buffer", o->analysis.heights.ground_buffer_m,
                       "Metres around the footprint whose ground points give ground_z");
   command->add_option("--raster-cell", o->analysis.raster.cell_m, "Roof raster cell (m) for volume and roof area");
+  command->add_option("--within", o->within,
+                      "Buildings listed: survey (inside the survey area, and outside it only complete ones) or all "
+                      "(the others flagged partial)")
+      ->check(CLI::IsMember({"survey", "all"}));
+  command->add_option("--area", o->survey.area,
+                      "Survey area polygons (GPKG, GeoJSON, Shapefile, \"PG:...\") instead of the near-nadir photos' ground footprints");
   command->add_option("--cluster-tolerance", o->pieces.cluster_tolerance,
                       "--points without footprints: metres (3-D) between points of one building; roofs stepping more split");
   command->callback([o] {
@@ -111,8 +121,10 @@ void setupAnalyse(CLI::App& app, const GlobalOptions&) {
     if (o->forget_footprints && !o->footprints.empty()) throw Error("analyse: --footprints and --no-footprints exclude each other");
     if (!o->run.empty() && (!o->out.empty() || !o->crs.empty() || !o->class_map.empty()))
       throw Error("analyse RUN: --out, --crs and --class-map are for --points (the run keeps its own)");
+    o->survey.within = surveyWithinFromName(o->within);
     Run run = o->points.empty() ? Run::open(o->run) : ingestPoints(*o);
     const RunFrame frame = openRunFrame(run);
+    if (!o->survey.area.empty() && o->points.empty()) readSurveyArea(o->survey.area, runCoverage(run), frame);
     if (!o->footprints.empty()) {
       const FootprintSource footprints{o->footprints, o->footprint_id};
       if (o->points.empty()) readRunFootprints(footprints, runCoverage(run), frame);  // a bad source is not recorded
@@ -120,7 +132,7 @@ void setupAnalyse(CLI::App& app, const GlobalOptions&) {
     } else if (o->forget_footprints || !o->points.empty()) {
       forgetFootprints(run, *o);
     }
-    analyseRun(run, frame, o->analysis);
+    analyseRun(run, frame, o->analysis, o->survey);
   });
 }
 

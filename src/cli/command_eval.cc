@@ -93,6 +93,9 @@ void printText(const nlohmann::json& r) {
     std::printf("buildings (analyse) against gt/buildings.geojson, survey area\n");
     std::printf("  %-34s %d of %d (%d in the inventory)\n", "matched by their points", b["matched"].get<int>(),
                 b["true_buildings_in_survey_area"].get<int>(), b["inventory_buildings"].get<int>());
+    std::printf("  %-34s %d of %d (%d outside left out)\n", "present (half the footprint listed)",
+                b["true_buildings_present"].get<int>(), b["true_buildings_in_survey_area"].get<int>(),
+                b["inventory_left_out_at_the_survey_edge"].get<int>());
     std::printf("  %-34s median %s  mean %s\n", "footprint IoU", figure(b["median_footprint_iou"]).c_str(),
                 figure(b["mean_footprint_iou"]).c_str());
     std::printf("  %-34s median %s  mean %s\n", "|height error|", figure(b["median_abs_height_error_m"], " m").c_str(),

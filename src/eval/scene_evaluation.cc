@@ -21,6 +21,7 @@
 #include "aerial_lift/field/field_renderer.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/field/trained_fields.h"
+#include "aerial_lift/geometry/polygon_boolean.h"
 #include "aerial_lift/field/training_pixels.h"
 #include "aerial_lift/lift/labelled_points.h"
 #include "aerial_lift/pointcloud/ply_reader.h"
@@ -301,8 +302,19 @@ nlohmann::json evaluateBuildings(const Scene& scene, const BuildingInventory& in
       volume_errors.push_back(100.0 * std::abs(b->second->volume_m3 - t->second->volume_m3) / t->second->volume_m3);
   }
   const BuildingErrorSummary summary = compareBuildings(truth, predicted, matches);
+  // Present: at least half the true footprint lies under the inventory's footprints (pieces count).
+  MultiPolygon listed;
+  for (const Building& b : inventory.buildings) listed.insert(listed.end(), b.footprint.begin(), b.footprint.end());
+  int present = 0;
+  for (const BuildingFacts& t : truth)
+    present += !listed.empty() && intersectionArea(t.footprint, listed) >= 0.5 * area(t.footprint) ? 1 : 0;
+  nlohmann::json grades = nlohmann::json::object();
+  for (const Building& b : inventory.buildings) grades[b.quality.grade] = grades.value(b.quality.grade, 0) + 1;
   return {{"true_buildings_in_survey_area", summary.true_count},
+          {"true_buildings_present", present},
           {"inventory_buildings", summary.predicted_count},
+          {"inventory_by_quality", grades},
+          {"inventory_left_out_at_the_survey_edge", inventory.survey.left_out},
           {"matched", summary.matched_count},
           {"matched_pct", 100.0 * summary.matched_fraction},
           {"median_footprint_iou", summary.median_footprint_iou},

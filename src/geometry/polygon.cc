@@ -4,6 +4,7 @@
 #include "aerial_lift/geometry/polygon.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -166,6 +167,17 @@ bool contains(const Polygon& polygon, const Eigen::Vector2d& point) {
 bool contains(const MultiPolygon& polygons, const Eigen::Vector2d& point) {
   return std::any_of(polygons.begin(), polygons.end(),
                      [&](const Polygon& polygon) { return contains(polygon, point); });
+}
+
+MultiPolygon convexHull(const std::vector<Eigen::Vector2d>& points) {
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<Kernel::Point_2> input, hull;
+  for (const Eigen::Vector2d& p : points) input.emplace_back(p.x(), p.y());
+  CGAL::convex_hull_2(input.begin(), input.end(), std::back_inserter(hull));
+  if (hull.size() < 3) return {};
+  Polygon polygon;
+  for (const Kernel::Point_2& p : hull) polygon.outer.points.emplace_back(p.x(), p.y());
+  return {polygon};
 }
 
 }  // namespace aerial_lift

@@ -158,8 +158,8 @@ FootprintRead readFootprints(const std::string& source, const std::string& id_fi
   if (!dataset) throw Error(source + ": cannot be opened as vector data by GDAL: " + CPLGetLastErrorMsg());
   OGRLayer* layer = polygonLayer(*dataset, layer_name, source);
   const OGRFeatureDefn* definition = layer->GetLayerDefn();
-  const int field = definition->GetFieldIndex(id_field.c_str());
-  if (field < 0) {
+  const int field = id_field.empty() ? -1 : definition->GetFieldIndex(id_field.c_str());
+  if (!id_field.empty() && field < 0) {
     std::string fields;
     for (int i = 0; i < definition->GetFieldCount(); ++i)
       fields += (fields.empty() ? "" : ", ") + std::string(definition->GetFieldDefn(i)->GetNameRef());
@@ -194,7 +194,8 @@ FootprintRead readFootprints(const std::string& source, const std::string& id_fi
       geometry = repaired.get();
     }
     OfficialFootprint footprint;
-    footprint.id = feature->IsFieldSetAndNotNull(field) ? feature->GetFieldAsString(field) : "";
+    if (id_field.empty()) footprint.id = std::to_string(feature->GetFID());
+    else footprint.id = feature->IsFieldSetAndNotNull(field) ? feature->GetFieldAsString(field) : "";
     if (footprint.id.empty()) {
       ++read.without_id;
       continue;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "aerial_lift/analytics/building_analysis.h"
@@ -54,6 +55,19 @@ void expectSame(const Building& a, const Building& b) {
   expectSameMesh(a.lod12, b.lod12);
   ASSERT_EQ(a.lod22.has_value(), b.lod22.has_value());
   if (a.lod22) expectSameMesh(*a.lod22, *b.lod22);
+  const BuildingQuality &qa = a.quality, &qb = b.quality;
+  const auto same_figure = [](double x, double y) { return std::isnan(x) ? std::isnan(y) : x == y; };
+  EXPECT_TRUE(same_figure(qa.rmse_lod12_m, qb.rmse_lod12_m));
+  EXPECT_TRUE(same_figure(qa.rmse_lod22_m, qb.rmse_lod22_m));
+  EXPECT_TRUE(same_figure(qa.roof_nodata_fraction, qb.roof_nodata_fraction));
+  EXPECT_TRUE(same_figure(qa.mean_confidence, qb.mean_confidence));
+  EXPECT_EQ(qa.lod12_validity, qb.lod12_validity);
+  EXPECT_EQ(qa.lod22_validity, qb.lod22_validity);
+  EXPECT_EQ(qa.photos, qb.photos);
+  EXPECT_EQ(qa.walls_seen_fraction, qb.walls_seen_fraction);
+  EXPECT_EQ(qa.in_survey_area, qb.in_survey_area);
+  EXPECT_EQ(qa.grade, qb.grade);
+  EXPECT_EQ(qa.notes, qb.notes);
 }
 
 BuildingInventory sampleInventory() {
@@ -68,8 +82,13 @@ BuildingInventory sampleInventory() {
 }
 
 TEST(InventoryIo, JsonRoundTripIsExact) {
-  const BuildingInventory inventory = sampleInventory();
+  BuildingInventory inventory = sampleInventory();
   ASSERT_EQ(inventory.buildings.size(), 2u);
+  // Survey figures on one building, none on the other; a survey area that keeps both.
+  inventory.buildings[0].quality.photos = 12;
+  inventory.buildings[0].quality.walls_seen_fraction = 0.625;
+  inventory.buildings[0].quality.in_survey_area = false;
+  inventory.survey = {{testing::rectangle(-100, -100, 100, 100)}, "photos", "all", 7};
   ASSERT_TRUE(inventory.buildings[0].lod22.has_value());
   const nlohmann::json json = inventoryToJson(inventory);
   EXPECT_EQ(json["type"], "aerial_lift building inventory");
@@ -78,6 +97,11 @@ TEST(InventoryIo, JsonRoundTripIsExact) {
   const BuildingInventory back = inventoryFromJson(nlohmann::json::parse(json.dump()), "test");
   ASSERT_EQ(back.buildings.size(), inventory.buildings.size());
   for (std::size_t i = 0; i < back.buildings.size(); ++i) expectSame(inventory.buildings[i], back.buildings[i]);
+  ASSERT_EQ(back.survey.area.size(), 1u);
+  EXPECT_EQ(back.survey.area[0].outer.points, inventory.survey.area[0].outer.points);
+  EXPECT_EQ(back.survey.source, "photos");
+  EXPECT_EQ(back.survey.within, "all");
+  EXPECT_EQ(back.survey.left_out, 7u);
 }
 
 TEST(InventoryIo, FileRoundTrip) {
@@ -109,7 +133,10 @@ TEST(InventoryIo, BadInputNamesTheProblem) {
   EXPECT_NE(errorOf(bad).find("inventory.type"), std::string::npos);
   bad = good;
   bad["version"] = 7;
-  EXPECT_NE(errorOf(bad).find("version 2"), std::string::npos);
+  EXPECT_NE(errorOf(bad).find("version 3"), std::string::npos);
+  bad = good;
+  bad["buildings"][0]["quality"]["in_survey_area"] = "maybe";
+  EXPECT_EQ(errorOf(bad), "inventory.json: building 0.quality.in_survey_area: is neither true, false nor null");
   bad = good;
   bad["buildings"][1].erase("ground_z");
   EXPECT_EQ(errorOf(bad), "inventory.json: building 1: has no \"ground_z\"");

@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iomanip>
 #include <map>
 #include <memory>
 
@@ -237,6 +239,67 @@ TEST(DelftLidar, WithoutFootprintsTheBuildingsCoverTheOfficialOnes) {
   // Every piece of the building class made a building (or is counted among those that could not).
   const nlohmann::json record = readJsonFile(run / "run.json");
   EXPECT_GE(record["stages"]["ingest"]["buildings_from_class"].get<int>(), buildings);
+}
+
+// A LiDAR tile has no photos: no photo figures and no survey area unless --area gives one; with
+// the western half as the area, the default inventory keeps the buildings whose centroid lies in
+// it, --within all keeps the rest too, flagged partial.
+TEST(DelftLidar, AGivenSurveyAreaKeepsTheBuildingsInsideIt) {
+  testing::TempDir dir;
+  const fs::path run = dir / "run";
+  ASSERT_EQ(analyse({"--points", kTile, "--crs", "EPSG:7415", "--footprints", kFootprints, "--footprint-id",
+                     "identificatiebagpnd", "--out", run.string()}).exit_code, 0);
+  const fs::path inventory_path = run / "buildings" / "inventory.json";
+  const BuildingInventory unbounded = readInventory(inventory_path);
+  ASSERT_GE(unbounded.buildings.size(), 10u);
+  EXPECT_EQ(unbounded.survey.source, "");
+  for (const Building& b : unbounded.buildings) {
+    EXPECT_FALSE(b.quality.photos.has_value());
+    EXPECT_FALSE(b.quality.in_survey_area.has_value());
+    EXPECT_NEAR(b.quality.mean_confidence, 1.0, 1e-9) << "a given classification";
+    EXPECT_TRUE(std::isfinite(b.quality.roof_nodata_fraction));
+  }
+
+  Eigen::AlignedBox3d west = readTile(kTile).bounds;
+  west.max().x() = 0.5 * (west.min().x() + west.max().x());
+  const Geometry half = rectangle(west);
+  {  // GeoJSON in RD New (the legacy "crs" member, which GDAL reads)
+    std::ofstream out(dir / "west.geojson");
+    out << "{\"type\": \"FeatureCollection\", \"crs\": {\"type\": \"name\", \"properties\": {\"name\": "
+           "\"urn:ogc:def:crs:EPSG::28992\"}}, \"features\": [{\"type\": \"Feature\", \"properties\": {}, "
+           "\"geometry\": {\"type\": \"Polygon\", \"coordinates\": [[";
+    const OGRLinearRing* ring = half->toPolygon()->getExteriorRing();
+    for (int i = 0; i < ring->getNumPoints(); ++i)
+      out << (i ? ", " : "") << "[" << std::setprecision(12) << ring->getX(i) << ", " << ring->getY(i) << "]";
+    out << "]]}}]}\n";
+  }
+  const std::string west_file = (dir / "west.geojson").string();
+  ASSERT_EQ(analyse({run.string(), "--area", west_file}).exit_code, 0);
+  const BuildingInventory inside = readInventory(inventory_path);
+  EXPECT_EQ(inside.survey.source, west_file);
+  EXPECT_GT(inside.survey.left_out, 0u);
+  EXPECT_EQ(inside.buildings.size() + inside.survey.left_out, unbounded.buildings.size());
+  for (const Building& b : inside.buildings) {
+    ASSERT_TRUE(b.quality.in_survey_area.has_value());
+    EXPECT_TRUE(*b.quality.in_survey_area) << b.footprint_id;
+  }
+  // An export that has to analyse again keeps the recorded area.
+  fs::remove(inventory_path);
+  exportRun(run, "gpkg", dir / "west.gpkg");
+  EXPECT_EQ(openVector(dir / "west.gpkg")->GetLayerByName("buildings")->GetFeatureCount(),
+            static_cast<GIntBig>(inside.buildings.size()));
+
+  ASSERT_EQ(analyse({run.string(), "--area", west_file, "--within", "all"}).exit_code, 0);
+  const BuildingInventory all = readInventory(inventory_path);
+  ASSERT_EQ(all.buildings.size(), unbounded.buildings.size());
+  std::size_t outside = 0;
+  for (const Building& b : all.buildings)
+    if (!*b.quality.in_survey_area) {
+      ++outside;
+      EXPECT_EQ(b.quality.grade, "partial");
+      EXPECT_EQ(b.quality.notes.rfind("outside the survey area", 0), 0u) << b.quality.notes;
+    }
+  EXPECT_EQ(outside, inside.survey.left_out);
 }
 
 TEST(DelftLidar, TheTileCutInTwoGivesTheSameInventory) {

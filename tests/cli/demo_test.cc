@@ -7,6 +7,7 @@
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -198,6 +199,48 @@ void expectOfficialFootprintsAndANationalGrid(const Demo& d) {
   for (const Building& building : from_field.buildings) EXPECT_TRUE(building.footprint_id.empty());
 }
 
+// The survey edge: the photos' survey area, every building's photo and quality figures; the default
+// inventory holds the buildings inside it (and complete ones outside), --within all the rest too,
+// flagged partial; a bad --area is a one-line error that leaves the inventory as it was.
+void expectTheSurveyEdge(const Demo& d) {
+  const testing::TempDir dir;
+  const fs::path run = dir / "run";
+  fs::copy(d.root / "run", run, fs::copy_options::recursive);
+  const fs::path inventory_path = run / "buildings" / "inventory.json";
+  const BuildingInventory surveyed = readInventory(inventory_path);
+  EXPECT_EQ(surveyed.survey.source, "photos");
+  EXPECT_EQ(surveyed.survey.within, "survey");
+  EXPECT_GT(area(surveyed.survey.area), 1000.0);
+  for (const Building& b : surveyed.buildings) {
+    ASSERT_TRUE(b.quality.photos.has_value()) << b.id;
+    EXPECT_GT(*b.quality.photos, 0) << b.id;
+    ASSERT_TRUE(b.quality.in_survey_area.has_value()) << b.id;
+    EXPECT_TRUE(*b.quality.in_survey_area || b.quality.grade == "complete") << b.id;
+    EXPECT_EQ(b.quality.lod12_validity, "valid") << b.id;
+    EXPECT_TRUE(std::isfinite(b.quality.rmse_lod12_m)) << b.id;
+    EXPECT_TRUE(std::isfinite(b.quality.mean_confidence)) << b.id;
+    EXPECT_TRUE(b.quality.grade == "complete" || b.quality.grade == "partial" || b.quality.grade == "unreliable") << b.id;
+  }
+  const auto all = runAerialLift({"--quiet", "analyse", run.string(), "--within", "all"});
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const BuildingInventory everything = readInventory(inventory_path);
+  EXPECT_EQ(everything.buildings.size(), surveyed.buildings.size() + surveyed.survey.left_out);
+  std::size_t outside = 0;
+  for (const Building& b : everything.buildings)
+    if (!*b.quality.in_survey_area && b.quality.grade != "complete") {
+      ++outside;
+      EXPECT_EQ(b.quality.notes.rfind("outside the survey area", 0), 0u) << b.quality.notes;
+    }
+  EXPECT_EQ(outside, surveyed.survey.left_out);
+
+  const std::string before = testing::readFile(inventory_path);
+  const auto bad = runAerialLift({"--quiet", "analyse", run.string(), "--area", (dir / "no-such-area.geojson").string()});
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_EQ(testing::countLines(bad.err), 1) << bad.err;
+  EXPECT_NE(bad.err.find("no-such-area.geojson"), std::string::npos) << bad.err;
+  EXPECT_EQ(testing::readFile(inventory_path), before);
+}
+
 TEST(Demo, WholeChainOnTheTinyCity) {
   Demo d;
   d.result = runAerialLift({"demo", "--preset", "tiny", "--iters", "40", "--out", d.root.string()});
@@ -208,6 +251,7 @@ TEST(Demo, WholeChainOnTheTinyCity) {
   expectBadExportsToBeOneLineErrorsThatWriteNothing(d);
   expectCorruptPrototypesToBeAOneLineErrorNamingTheCheckpoint(d);
   expectOfficialFootprintsAndANationalGrid(d);
+  expectTheSurveyEdge(d);
 }
 
 TEST(Analyse, RunWithoutQueryIsAClearError) {

@@ -160,6 +160,13 @@ BuildingInventory testInventory(const Georeference& georeference) {
   house.lod12 = extrudeRectilinear(house.footprint, house.ground_z, house.roof_z_70p);
   house.lod22 = gableHouse(-50, 10, -35, 20, 3.0, 9.0, 13.0);
 
+  // Quality figures: a surveyed, complete box; a court at the survey edge; a house from a cloud
+  // without photos (no photo or survey figures).
+  box.quality = {0.12, std::nan(""), "valid", "", 0.02, 0.93, 14, 0.62, true, "partial", "no LoD2.2 roof"};
+  court.quality = {0.31, std::nan(""), "valid", "", 0.27, 0.88, 3, 0.3, false, "partial",
+                   "outside the survey area; 27 % of the roof without points; no LoD2.2 roof"};
+  house.quality = {1.05, 0.08, "valid", "valid", 0.0, 1.0, std::nullopt, std::nullopt, std::nullopt, "complete", ""};
+
   BuildingInventory inventory;
   for (Building* b : {&box, &court, &house}) {
     setCentroid(*b, georeference);

@@ -119,8 +119,15 @@ TEST(CityJsonWriter, ValidCityJson2WithSolidsSemanticsAndAttributes) {
   const auto& box = doc["CityObjects"]["building_1"]["attributes"];
   for (const char* name : {"building_id", "ground_z", "roof_z_min", "roof_z_50p", "roof_z_70p", "roof_z_max",
                            "height", "height_70p", "footprint_area_m2", "roof_area_m2", "volume_m3",
-                           "n_points", "point_density_per_m2", "centroid_lat", "centroid_lon", "roof_type"})
+                           "n_points", "point_density_per_m2", "centroid_lat", "centroid_lon", "roof_type",
+                           "rmse_lod12", "validity_lod12", "roof_nodata_fraction", "mean_confidence", "n_photos",
+                           "walls_seen_fraction", "in_survey_area", "quality"})
     EXPECT_TRUE(box.contains(name)) << name;
+  EXPECT_EQ(box["quality"], "partial");
+  EXPECT_EQ(box["n_photos"], 14);
+  EXPECT_DOUBLE_EQ(box["walls_seen_fraction"].get<double>(), 0.62);
+  EXPECT_EQ(doc["CityObjects"]["building_3"]["attributes"]["quality"], "complete");
+  EXPECT_DOUBLE_EQ(doc["CityObjects"]["building_3"]["attributes"]["rmse_lod22"].get<double>(), 0.08);
   EXPECT_EQ(box["building_id"], 1);
   EXPECT_NEAR(box["ground_z"].get<double>(), 2.0, 0.001);  // 12 m from the origin: no curvature yet
   EXPECT_DOUBLE_EQ(box["height"].get<double>(), 12.0);

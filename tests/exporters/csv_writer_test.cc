@@ -26,7 +26,9 @@ TEST(CsvWriter, Rfc4180RowsReadByGdal) {
   EXPECT_EQ(text.rfind(
                 "building_id,footprint_id,ground_z,roof_z_min,roof_z_50p,roof_z_70p,roof_z_max,height,height_70p,"
                 "footprint_area_m2,roof_area_m2,volume_m3,n_points,point_density_per_m2,n_roof_planes,"
-                "centroid_lat,centroid_lon,roof_type,footprint_wkt\r\n",
+                "centroid_lat,centroid_lon,roof_type,rmse_lod12,rmse_lod22,validity_lod12,validity_lod22,"
+                "roof_nodata_fraction,mean_confidence,n_photos,walls_seen_fraction,in_survey_area,quality,"
+                "quality_notes,footprint_wkt\r\n",
                 0),
             0u);
   EXPECT_EQ(testing::countLines(text), 4);
@@ -35,7 +37,9 @@ TEST(CsvWriter, Rfc4180RowsReadByGdal) {
   EXPECT_EQ(crlf, 4u);
   EXPECT_NE(text.find(",\"MULTIPOLYGON ((("), std::string::npos);
   EXPECT_NE(text.find("\r\n3,"), std::string::npos);
-  EXPECT_NE(text.find(",slanted,\"MULTIPOLYGON"), std::string::npos);
+  EXPECT_NE(text.find(",slanted,1.05,0.08,valid,valid,0.0,1.0,,,,complete,,\"MULTIPOLYGON"), std::string::npos) << text;
+  EXPECT_NE(text.find(",3,0.3,0,partial,outside the survey area; 27 % of the roof without points; no LoD2.2 roof,\"MULTIPOLYGON"),
+            std::string::npos);
 
   const std::string open = "-ro -oo GEOM_POSSIBLE_NAMES=footprint_wkt -oo KEEP_GEOM_COLUMNS=NO "
                            "-oo AUTODETECT_TYPE=YES " + shellQuote(path.string());

@@ -47,8 +47,24 @@ TEST(GeoPackageWriter, ValidGeoPackageWith3dbagLikeLayers) {
   EXPECT_EQ(testing::valueAfter(buildings, "building_id"), "Integer64 (0.0)");
   EXPECT_EQ(testing::valueAfter(buildings, "ground_z"), "Real (0.0)");
   EXPECT_EQ(testing::valueAfter(buildings, "roof_type"), "String (0.0)");
+  EXPECT_EQ(testing::valueAfter(buildings, "quality"), "String (0.0)");
+  EXPECT_EQ(testing::valueAfter(buildings, "n_photos"), "Integer64 (0.0)");
+  EXPECT_EQ(testing::valueAfter(buildings, "roof_nodata_fraction"), "Real (0.0)");
   EXPECT_NE(buildings.find("FID Column = fid"), std::string::npos);
   EXPECT_NE(buildings.find("Geometry Column = geom"), std::string::npos);
+
+  // The quality figures as GDAL reads them back; a house from a cloud without photos has none.
+  const testing::CommandResult quality = testing::ogrinfo(
+      "-ro " + shellQuote(path.string()) +
+      " -sql \"SELECT building_id, quality, n_photos, walls_seen_fraction, in_survey_area, rmse_lod22 FROM buildings "
+      "ORDER BY building_id\"");
+  ASSERT_EQ(quality.exit_code, 0) << quality.err;
+  EXPECT_NE(quality.out.find("quality (String) = partial"), std::string::npos) << quality.out;
+  EXPECT_NE(quality.out.find("n_photos (Integer64) = 14"), std::string::npos);
+  EXPECT_NE(quality.out.find("walls_seen_fraction (Real) = 0.3"), std::string::npos);
+  EXPECT_NE(quality.out.find("in_survey_area (Integer64) = 0"), std::string::npos);
+  EXPECT_NE(quality.out.find("n_photos (Integer64) = (null)"), std::string::npos);
+  EXPECT_NE(quality.out.find("rmse_lod22 (Real) = 0.08"), std::string::npos);
 
   const std::string lod12 = layerSummary(path, "lod12");
   EXPECT_EQ(testing::valueAfter(lod12, "Geometry"), "3D Multi Polygon");

@@ -2,6 +2,8 @@ add_library(aerial_lift_testing STATIC external_tools.cc las_js_check.cc las_til
 target_include_directories(aerial_lift_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aerial_lift_testing PUBLIC aerial_lift_core aerial_lift_scene aerial_lift_pointcloud GTest::gtest)
 aerial_lift_target_defaults(aerial_lift_testing)
+# Where keepArtefact puts what a person should look at (screenshots).
+target_compile_definitions(aerial_lift_testing PRIVATE AERIAL_LIFT_TEST_ARTEFACTS="${PROJECT_BINARY_DIR}/test-artefacts")
 
 # Writes the mini scene (tests/support/scene_builder.h) into a folder: samples/mini_scene was made with it.
 add_executable(write_mini_scene write_mini_scene.cc)

@@ -93,3 +93,13 @@ const std::filesystem::path& tinySyntheticScene(int seed) {
 }
 
 }  // namespace aerial_lift::testing
+
+namespace aerial_lift::testing {
+
+void keepArtefact(const std::filesystem::path& file, const std::string& name) {
+  const std::filesystem::path folder = AERIAL_LIFT_TEST_ARTEFACTS;
+  std::filesystem::create_directories(folder);
+  std::filesystem::copy_file(file, folder / name, std::filesystem::copy_options::overwrite_existing);
+}
+
+}  // namespace aerial_lift::testing

@@ -43,5 +43,7 @@ std::filesystem::path sharedDir();
 // Number of lines of a text.
 int countLines(const std::string& text);
 std::string readFile(const std::filesystem::path& path);
+// Copies a file a person should look at (a screenshot) to build/test-artefacts/name.
+void keepArtefact(const std::filesystem::path& file, const std::string& name);
 
 }  // namespace aerial_lift::testing

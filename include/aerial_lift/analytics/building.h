@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,23 @@ struct RoofPlane {
   std::size_t points = 0;
 };
 
+// How far a building's figures can be trusted (3DBAG's b3_* attributes): fit errors, validity, data
+// coverage and, for a cloud made from photos, how well the survey saw it. NaN / nullopt / empty
+// where a figure does not apply (no LoD2.2 roof, a cloud not made from photos, no survey area).
+struct BuildingQuality {
+  double rmse_lod12_m = std::numeric_limits<double>::quiet_NaN();  // roof points to the LoD1.2 solid (3DBAG b3_rmse_lod12)
+  double rmse_lod22_m = std::numeric_limits<double>::quiet_NaN();  // roof points to the LoD2.2 solid
+  std::string lod12_validity;  // "valid" or the first problem (mesh_validation.h); empty: no mesh
+  std::string lod22_validity;
+  double roof_nodata_fraction = std::numeric_limits<double>::quiet_NaN();  // footprint cells without a roof point (b3_nodata_fractie)
+  double mean_confidence = std::numeric_limits<double>::quiet_NaN();       // of its points' labels, 0..1
+  std::optional<int> photos;                 // photos that see at least half its roof
+  std::optional<double> walls_seen_fraction;  // share of its wall area seen by at least two photos
+  std::optional<bool> in_survey_area;        // footprint centroid inside the survey area
+  std::string grade;                         // "complete", "partial" or "unreliable" (building_quality.h)
+  std::string notes;                         // why it is not complete, "; "-separated
+};
+
 struct Building {
   std::uint32_t id = 0;
   std::string footprint_id;  // the official footprint's id (e.g. BAG identificatie) where one gave the outline
@@ -51,6 +69,7 @@ struct Building {
   std::vector<RoofPlane> roof_planes;
   BuildingMesh lod12;                  // footprint extruded from ground_z to roof_z_70p (always)
   std::optional<BuildingMesh> lod22;   // roof planes where they were found
+  BuildingQuality quality;
 };
 
 // An official footprint that gave no building, and why (too few points, no usable outline).
@@ -60,9 +79,18 @@ struct SkippedFootprint {
   std::string reason;
 };
 
+// The area the survey covered and which buildings the inventory keeps of it (survey_area.h).
+struct SurveyEdge {
+  MultiPolygon area;           // ENU metres; empty when there is none (a cloud without photos or --area)
+  std::string source;          // "photos" (the near-nadir photos' ground footprints), an --area file, or ""
+  std::string within;          // "survey" or "all"
+  std::size_t left_out = 0;    // buildings outside the area and not complete, not listed (within "survey")
+};
+
 struct BuildingInventory {
   std::vector<Building> buildings;
   std::vector<SkippedFootprint> skipped;
+  SurveyEdge survey;
 };
 
 }  // namespace aerial_lift

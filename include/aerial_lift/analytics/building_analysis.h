@@ -9,6 +9,7 @@
 
 #include "aerial_lift/analytics/building.h"
 #include "aerial_lift/analytics/building_heights.h"
+#include "aerial_lift/analytics/building_quality.h"
 #include "aerial_lift/analytics/footprint.h"
 #include "aerial_lift/analytics/isolated_points.h"
 #include "aerial_lift/analytics/lod_meshes.h"
@@ -43,6 +44,7 @@ struct BuildingAnalysisOptions {
   // Where no ground point lies within the buffer, it is widened by factors of two up to this;
   // beyond it the building's lowest points (its facade foot) give the ground height.
   double max_ground_buffer_m = 32.0;
+  QualityThresholds quality;     // the grade of each building (building_quality.h)
 };
 
 // An official outline (cadastre, BAG/BGT, OSM) that a building keeps instead of one traced from

@@ -13,8 +13,10 @@
 
 namespace aerial_lift {
 
-// {"type": "aerial_lift building inventory", "version": 2, "frame": "ENU metres", "buildings": [...],
-//  "skipped_footprints": [{"footprint_id", "points", "reason"}, ...]}
+// {"type": "aerial_lift building inventory", "version": 3, "frame": "ENU metres", "buildings": [...],
+//  "skipped_footprints": [{"footprint_id", "points", "reason"}, ...],
+//  "survey": {"area": [polygon, ...], "source", "within", "left_out"}}; each building with its
+//  "quality" (building.h: NaN and absent figures as null)
 nlohmann::json inventoryToJson(const BuildingInventory& inventory);
 BuildingInventory inventoryFromJson(const nlohmann::json& json, const std::string& source_for_errors);
 

@@ -52,4 +52,7 @@ PointLocation locatePoint(const Polygon& polygon, const Eigen::Vector2d& point);
 bool contains(const Polygon& polygon, const Eigen::Vector2d& point);
 bool contains(const MultiPolygon& polygons, const Eigen::Vector2d& point);
 
+// The convex hull of the points (CGAL), one counter-clockwise part; empty when they span no area.
+MultiPolygon convexHull(const std::vector<Eigen::Vector2d>& points);
+
 }  // namespace aerial_lift

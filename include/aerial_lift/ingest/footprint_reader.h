@@ -35,7 +35,8 @@ struct FootprintRead {
 // is repaired (OGR MakeValid) or left out and counted, as is a feature without an id. Errors, one
 // line naming the source: cannot open, no polygon layer, no field `id_field` (the fields are
 // listed), no CRS, a vertex PROJ cannot convert, an empty window; a PG: source with its password
-// in the string (PGPASSWORD or ~/.pgpass keep it out of run.json).
+// in the string (PGPASSWORD or ~/.pgpass keep it out of run.json). An empty `id_field` names each
+// outline by its feature id (FID), for polygons that are not buildings (a survey area).
 FootprintRead readFootprints(const std::string& source, const std::string& id_field, const Georeference& georeference,
                              double height_m, const Eigen::AlignedBox2d& enu_window);
 

@@ -24,7 +24,9 @@ struct BuildingAttribute {
 
 // building_id, ground_z, roof_z_min, roof_z_50p, roof_z_70p, roof_z_max, height, height_70p,
 // footprint_area_m2, roof_area_m2, volume_m3, n_points, point_density_per_m2, n_roof_planes,
-// centroid_lat, centroid_lon, roof_type, in this order.
+// centroid_lat, centroid_lon, roof_type, then the quality figures (building.h BuildingQuality):
+// rmse_lod12, rmse_lod22, validity_lod12, validity_lod22, roof_nodata_fraction, mean_confidence,
+// n_photos, walls_seen_fraction, in_survey_area, quality, quality_notes; in this order.
 const std::vector<BuildingAttribute>& buildingAttributes();
 
 // std::monostate: no value (a figure that is NaN or infinite, an empty text).
