@@ -115,6 +115,38 @@ void resume(const Run& run, const char* stage, Trainer& trainer) {
                     "resuming from iteration " + std::to_string(trainer.iteration()) + " (" + path.string() + ")");
 }
 
+// A stage once begun keeps the inputs it was trained on: asking for others is an Error naming the
+// option, rather than "already done" with the old field (or a resumed field on mixed inputs).
+struct StageInput {
+  const char* option;         // as the user gives it, e.g. "--semantic-labels"; booleans read on / off
+  const char* key;            // where the stage record keeps it ("training.method": nested)
+  nlohmann::json wanted;
+};
+
+void requireRecordedInputs(const Run& run, const char* stage, const std::vector<StageInput>& inputs) {
+  const nlohmann::json* record = run.findStage(stage);
+  if (!record) return;
+  for (const StageInput& input : inputs) {
+    const std::string key = input.key;
+    const std::size_t dot = key.find('.');
+    const nlohmann::json* holder = record;
+    if (dot != std::string::npos) {
+      const auto outer = record->find(key.substr(0, dot));
+      if (outer == record->end()) continue;
+      holder = &*outer;
+    }
+    const auto recorded = holder->find(dot == std::string::npos ? key : key.substr(dot + 1));
+    if (recorded == holder->end() || *recorded == input.wanted) continue;
+    const auto text = [](const nlohmann::json& value) {
+      return value.is_string() ? value.get<std::string>() : value.is_boolean() ? std::string(value ? "on" : "off") : value.dump();
+    };
+    throw fileError(run.folder() / "run.json",
+                    std::string("the ") + stage + " stage was trained with " + input.option + " " + text(*recorded) +
+                        ", not " + text(input.wanted) + ": train other inputs in a new --run (--geometry-from " +
+                        run.folder().string() + " keeps this geometry)");
+  }
+}
+
 bool skipDone(const Run& run, const char* stage) {
   if (!run.stageDone(stage)) return false;
   Progress::message(std::string("train ") + stage, "already done (" + run.checkpointPath(stage).string() + ")");
@@ -185,6 +217,7 @@ int scaledIterations(double training_pixels, int configured, int fewest) {
 }
 
 void trainGeometry(const Scene& scene, Run& run, const TrainOptions& options) {
+  requireRecordedInputs(run, "geometry", {{"the depth prior (--no-depth-prior)", "training.depth_prior", options.depth_prior}});
   if (run.stageDone("geometry") && run.findStage("geometry")->contains("held_out")) {
     skipDone(run, "geometry");
     return;
@@ -194,6 +227,7 @@ void trainGeometry(const Scene& scene, Run& run, const TrainOptions& options) {
 }
 
 void trainSemantic(const Scene& scene, Run& run, const TrainOptions& options) {
+  requireRecordedInputs(run, "semantic", {{"--semantic-labels", "labels", options.semantic_labels}});
   if (skipDone(run, "semantic")) return;
   requireGeometry(run, "semantic");
   nlohmann::json& record = run.stage("semantic");
@@ -286,6 +320,10 @@ nlohmann::json buildingPrototypes(const TrainedFields& geometry, const SceneBox&
 }  // namespace
 
 void trainInstance(const Scene& scene, Run& run, const TrainOptions& options) {
+  requireRecordedInputs(run, "instance",
+                        {{"--instance-labels", "labels", options.instance_labels},
+                         {"--semantic-labels", "semantic_labels", options.semantic_labels},
+                         {"--instance-method", "training.method", instanceMethodName(options.instance_method)}});
   if (skipDone(run, "instance")) return;
   requireGeometry(run, "instance");
   nlohmann::json& record = run.stage("instance");

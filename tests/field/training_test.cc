@@ -103,5 +103,35 @@ TEST(Train, KilledRunResumesFromItsLastCheckpointAndNeverRepeatsAStage) {
   EXPECT_NO_THROW(TrainedFields::load(Run::open(run)));
 }
 
+// A stage keeps the inputs it was trained on: other ones are refused with the option named (not
+// "already done" with the old field), and left out they are the run's.
+TEST(Train, AStageAskedForOtherInputsIsRefusedNamingTheOption) {
+  testing::TempDir dir;
+  const std::string run = (dir / "run").string(), scene = tinyScene().string();
+  ASSERT_EQ(runAerialLift({"--quiet", "train", scene, "--run", run, "--stage", "geometry", "--iters", "20"}).exit_code, 0);
+  const auto semantic = runAerialLift({"--quiet", "train", scene, "--run", run, "--stage", "semantic", "--iters", "10",
+                                       "--semantic-labels", "raw"});
+  ASSERT_EQ(semantic.exit_code, 0) << semantic.err;
+  const std::string before = testing::readFile(dir / "run" / "run.json");
+
+  const auto fused = runAerialLift({"train", scene, "--run", run, "--stage", "semantic", "--semantic-labels", "fused"});
+  EXPECT_EQ(fused.exit_code, 1);
+  EXPECT_EQ(testing::countLines(fused.err), 1) << fused.err;
+  EXPECT_NE(fused.err.find("run.json: the semantic stage was trained with --semantic-labels raw, not fused"), std::string::npos)
+      << fused.err;
+  EXPECT_NE(fused.err.find("--geometry-from"), std::string::npos);
+  EXPECT_EQ(testing::readFile(dir / "run" / "run.json"), before);
+
+  const auto no_prior = runAerialLift({"train", scene, "--run", run, "--stage", "geometry", "--no-depth-prior"});
+  EXPECT_EQ(no_prior.exit_code, 1);
+  EXPECT_NE(no_prior.err.find("the geometry stage was trained with the depth prior (--no-depth-prior) on, not off"),
+            std::string::npos) << no_prior.err;
+
+  // Without the option the stage keeps its own labels: done.
+  const auto again = runAerialLift({"train", scene, "--run", run, "--stage", "semantic"});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("already done"), std::string::npos) << again.err;
+}
+
 }  // namespace
 }  // namespace aerial_lift

@@ -36,6 +36,9 @@ struct TrainOptions {
 constexpr double kReferenceTrainingPixels = 52.0 * 320.0 * 240.0;
 int scaledIterations(double training_pixels, int configured, int fewest);
 
+// Each stage resumes or skips when done; a stage once begun keeps the inputs it was trained on
+// (depth prior; semantic labels; instance labels, the semantic labels of its building mask and its
+// method): other ones in `options` are an Error naming the option (a new run trains them).
 void trainGeometry(const Scene& scene, Run& run, const TrainOptions& options);
 void trainSemantic(const Scene& scene, Run& run, const TrainOptions& options);
 void trainInstance(const Scene& scene, Run& run, const TrainOptions& options);
