@@ -29,6 +29,24 @@ double distanceToBoundary(const Eigen::Vector2d& point, const MultiPolygon& poly
   return best;
 }
 
+namespace {
+
+// The least distance from a vertex of `from` to the boundary of `to`.
+double vertexGap(const MultiPolygon& from, const MultiPolygon& to) {
+  double gap = std::numeric_limits<double>::infinity();
+  for (const Polygon& part : from) {
+    for (const Eigen::Vector2d& p : part.outer.points) gap = std::min(gap, distanceToBoundary(p, to));
+    for (const Ring& hole : part.holes)
+      for (const Eigen::Vector2d& p : hole.points) gap = std::min(gap, distanceToBoundary(p, to));
+  }
+  return gap;
+}
+
+
+}  // namespace
+
+double boundaryGap(const MultiPolygon& a, const MultiPolygon& b) { return std::min(vertexGap(a, b), vertexGap(b, a)); }
+
 Bounds2d boundsOf(const MultiPolygon& polygons) {
   Bounds2d bounds;
   bounds.min = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());

@@ -11,6 +11,9 @@ double distanceToSegment(const Eigen::Vector2d& point, const Eigen::Vector2d& a,
 double distanceToRing(const Eigen::Vector2d& point, const Ring& ring);
 // Distance to the nearest ring (outer or hole) of any part.
 double distanceToBoundary(const Eigen::Vector2d& point, const MultiPolygon& polygons);
+// The least distance between the boundaries of two footprints (every vertex of each against the
+// other's edges): 0 where they touch.
+double boundaryGap(const MultiPolygon& a, const MultiPolygon& b);
 
 // Axis-aligned bounds of every outer ring.
 struct Bounds2d {

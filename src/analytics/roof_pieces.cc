@@ -1,8 +1,6 @@
 #include "aerial_lift/analytics/roof_pieces.h"
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "polygon_distance.h"
 
@@ -13,20 +11,6 @@ bool boundsMeet(const Bounds2d& a, const Bounds2d& b, double gap) {
   return a.min.x() <= b.max.x() + gap && b.min.x() <= a.max.x() + gap && a.min.y() <= b.max.y() + gap &&
          b.min.y() <= a.max.y() + gap;
 }
-
-// The least distance from a vertex of `from` to the boundary of `to`.
-double vertexGap(const MultiPolygon& from, const MultiPolygon& to) {
-  double gap = std::numeric_limits<double>::infinity();
-  for (const Polygon& part : from) {
-    for (const Eigen::Vector2d& p : part.outer.points) gap = std::min(gap, distanceToBoundary(p, to));
-    for (const Ring& hole : part.holes)
-      for (const Eigen::Vector2d& p : hole.points) gap = std::min(gap, distanceToBoundary(p, to));
-  }
-  return gap;
-}
-
-// The least distance between the two footprints' boundaries (vertices against edges, both ways).
-double footprintGap(const MultiPolygon& a, const MultiPolygon& b) { return std::min(vertexGap(a, b), vertexGap(b, a)); }
 
 }  // namespace
 
@@ -46,7 +30,7 @@ std::map<std::uint32_t, std::uint32_t> roofPieces(const std::vector<Building>& b
     for (std::size_t j = 0; j < buildings.size(); ++j) {
       if (j == i || wall_less(buildings[j]) || !boundsMeet(bounds[i], bounds[j], o.max_gap_m)) continue;
       const double step = std::abs(buildings[i].roof_z_70p - buildings[j].roof_z_70p);
-      if (step > best_step || footprintGap(buildings[i].footprint, buildings[j].footprint) > o.max_gap_m) continue;
+      if (step > best_step || boundaryGap(buildings[i].footprint, buildings[j].footprint) > o.max_gap_m) continue;
       best_step = step;
       joins[buildings[i].id] = buildings[j].id;
     }

@@ -6,7 +6,6 @@
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/json_file.h"
 #include "aerial_lift/field/field_training.h"
-#include "aerial_lift/field/instance_trainer.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/scene/scene.h"
 #include "command.h"
@@ -19,30 +18,7 @@ struct TrainCommandOptions {
   std::string scene, run, stage = "all", config_file, geometry_from, instance_method = "contrastive";
   std::uint64_t seed = 1;
   TrainOptions train;
-  CLI::Option *semantic_labels = nullptr, *instance_labels = nullptr, *method = nullptr, *depth_prior = nullptr;
 };
-
-// What a stage already begun was trained on, for the options the command line does not give (a
-// given option that differs is refused by the stage: field_training.h).
-TrainOptions withRecordedInputs(const Run& run, const TrainCommandOptions& o, const char* stage) {
-  TrainOptions options = o.train;
-  const nlohmann::json* record = run.findStage(stage);
-  if (!record) return options;
-  const auto adopt = [&](const CLI::Option* given, const nlohmann::json& holder, const char* key, auto& value) {
-    if (given->count() == 0 && holder.contains(key)) holder.at(key).get_to(value);
-  };
-  const nlohmann::json training = record->value("training", nlohmann::json::object());
-  if (std::string(stage) == "geometry") adopt(o.depth_prior, training, "depth_prior", options.depth_prior);
-  if (std::string(stage) == "semantic") adopt(o.semantic_labels, *record, "labels", options.semantic_labels);
-  if (std::string(stage) == "instance") {
-    adopt(o.instance_labels, *record, "labels", options.instance_labels);
-    adopt(o.semantic_labels, *record, "semantic_labels", options.semantic_labels);
-    std::string method = instanceMethodName(options.instance_method);
-    adopt(o.method, training, "method", method);
-    options.instance_method = instanceMethodFromName(method);
-  }
-  return options;
-}
 
 // Starts RUN's geometry from another run's finished geometry (for experiments that differ only in
 // the later stages).
@@ -68,14 +44,13 @@ void setupTrain(CLI::App& app, const GlobalOptions&) {
   command->add_option("--time-budget", o->train.time_budget_seconds, "Seconds each stage may train at most (0: no limit)");
   command->add_option("--checkpoint-every", o->train.checkpoint_interval, "Iterations between checkpoints")
       ->check(CLI::PositiveNumber);
-  o->depth_prior = command->add_flag("!--no-depth-prior", o->train.depth_prior,
-                                     "Geometry without the MVS depth prior (no depth loss, no MVS sampling)");
-  o->semantic_labels = command->add_option("--semantic-labels", o->train.semantic_labels, "2-D labels of the semantic field")
-                           ->check(CLI::IsMember({"raw", "fused", "gt"}));
-  o->instance_labels = command->add_option("--instance-labels", o->train.instance_labels,
-                                           "Masks of the instance field: sam, gt, or a RUN/labels folder written by group (e.g. groups)");
-  o->method = command->add_option("--instance-method", o->instance_method, "Instance field method")
-                  ->check(CLI::IsMember({"contrastive", "assignment"}));
+  command->add_flag("!--no-depth-prior", o->train.depth_prior, "Geometry without the MVS depth prior (no depth loss, no MVS sampling)");
+  command->add_option("--semantic-labels", o->train.semantic_labels, "2-D labels of the semantic field")
+      ->check(CLI::IsMember({"raw", "fused", "gt"}));
+  command->add_option("--instance-labels", o->train.instance_labels,
+                      "Masks of the instance field: sam, gt, or a RUN/labels folder written by group (e.g. groups)");
+  command->add_option("--instance-method", o->instance_method, "Instance field method")
+      ->check(CLI::IsMember({"contrastive", "assignment"}));
   command->footer(
       "A stage once begun keeps its inputs (--no-depth-prior, --semantic-labels, --instance-labels, --instance-method): "
       "left out, they are the run's; other ones are refused with the option named: train them in a new --run "
@@ -85,16 +60,17 @@ void setupTrain(CLI::App& app, const GlobalOptions&) {
   command->add_option("--config", o->config_file, "JSON overrides of the field and training configuration");
   command->add_option("--geometry-from", o->geometry_from, "Reuse the finished geometry of another run of the scene");
   command->add_option("--seed", o->seed, "Random seed of a new run");
-  command->callback([o] {
+  command->callback([o, command] {
     const Scene scene = Scene::open(o->scene);
     if (!o->config_file.empty()) o->train.config = readJsonFile(o->config_file);
     o->train.instance_method = instanceMethodFromName(o->instance_method);
     Run run = Run::openOrCreate(o->run, scene, o->seed);
     if (!o->geometry_from.empty()) copyGeometry(o->geometry_from, run);
     const bool all = o->stage == "all";
-    if (all || o->stage == "geometry") trainGeometry(scene, run, withRecordedInputs(run, *o, "geometry"));
-    if (all || o->stage == "semantic") trainSemantic(scene, run, withRecordedInputs(run, *o, "semantic"));
-    if (all || o->stage == "instance") trainInstance(scene, run, withRecordedInputs(run, *o, "instance"));
+    const auto given = [command](const std::string& option) { return command->count(option) > 0; };
+    if (all || o->stage == "geometry") trainGeometry(scene, run, withRecordedInputs(run, "geometry", o->train, given));
+    if (all || o->stage == "semantic") trainSemantic(scene, run, withRecordedInputs(run, "semantic", o->train, given));
+    if (all || o->stage == "instance") trainInstance(scene, run, withRecordedInputs(run, "instance", o->train, given));
   });
 }
 

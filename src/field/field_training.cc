@@ -115,35 +115,65 @@ void resume(const Run& run, const char* stage, Trainer& trainer) {
                     "resuming from iteration " + std::to_string(trainer.iteration()) + " (" + path.string() + ")");
 }
 
-// A stage once begun keeps the inputs it was trained on: asking for others is an Error naming the
-// option, rather than "already done" with the old field (or a resumed field on mixed inputs).
+// The inputs a stage once begun is held to: the option that sets each, how the message names it,
+// where the stage record keeps it ("training.method": nested) and its value in TrainOptions.
 struct StageInput {
-  const char* option;         // as the user gives it, e.g. "--semantic-labels"; booleans read on / off
-  const char* key;            // where the stage record keeps it ("training.method": nested)
-  nlohmann::json wanted;
+  const char* stage;
+  const char* option;  // as the user gives it, e.g. "--semantic-labels"
+  const char* named;   // in messages; booleans read on / off
+  const char* key;
+  nlohmann::json (*get)(const TrainOptions&);
+  void (*set)(TrainOptions&, const nlohmann::json&);
 };
 
-void requireRecordedInputs(const Run& run, const char* stage, const std::vector<StageInput>& inputs) {
-  const nlohmann::json* record = run.findStage(stage);
-  if (!record) return;
-  for (const StageInput& input : inputs) {
-    const std::string key = input.key;
-    const std::size_t dot = key.find('.');
-    const nlohmann::json* holder = record;
-    if (dot != std::string::npos) {
-      const auto outer = record->find(key.substr(0, dot));
-      if (outer == record->end()) continue;
-      holder = &*outer;
-    }
-    const auto recorded = holder->find(dot == std::string::npos ? key : key.substr(dot + 1));
-    if (recorded == holder->end() || *recorded == input.wanted) continue;
+const std::vector<StageInput>& stageInputs() {
+  using json = nlohmann::json;
+  static const std::vector<StageInput> inputs = {
+      {"geometry", "--no-depth-prior", "the depth prior (--no-depth-prior)", "training.depth_prior",
+       [](const TrainOptions& o) { return json(o.depth_prior); }, [](TrainOptions& o, const json& v) { v.get_to(o.depth_prior); }},
+      {"semantic", "--semantic-labels", "--semantic-labels", "labels",
+       [](const TrainOptions& o) { return json(o.semantic_labels); }, [](TrainOptions& o, const json& v) { v.get_to(o.semantic_labels); }},
+      {"instance", "--instance-labels", "--instance-labels", "labels",
+       [](const TrainOptions& o) { return json(o.instance_labels); }, [](TrainOptions& o, const json& v) { v.get_to(o.instance_labels); }},
+      {"instance", "--semantic-labels", "--semantic-labels", "semantic_labels",
+       [](const TrainOptions& o) { return json(o.semantic_labels); }, [](TrainOptions& o, const json& v) { v.get_to(o.semantic_labels); }},
+      {"instance", "--instance-method", "--instance-method", "training.method",
+       [](const TrainOptions& o) { return json(instanceMethodName(o.instance_method)); },
+       [](TrainOptions& o, const json& v) { o.instance_method = instanceMethodFromName(v.get<std::string>()); }},
+  };
+  return inputs;
+}
+
+// The value the stage record keeps for the input; null when the record (or an older one) has none.
+nlohmann::json recordedInput(const Run& run, const StageInput& input) {
+  const nlohmann::json* record = run.findStage(input.stage);
+  if (!record) return nullptr;
+  const std::string key = input.key;
+  const std::size_t dot = key.find('.');
+  const nlohmann::json* holder = record;
+  if (dot != std::string::npos) {
+    const auto outer = record->find(key.substr(0, dot));
+    if (outer == record->end()) return nullptr;
+    holder = &*outer;
+  }
+  const auto recorded = holder->find(dot == std::string::npos ? key : key.substr(dot + 1));
+  return recorded == holder->end() ? nlohmann::json(nullptr) : *recorded;
+}
+
+// Asking a stage once begun for other inputs is an Error naming the option, rather than "already
+// done" with the old field (or a resumed field on mixed inputs).
+void requireRecordedInputs(const Run& run, const std::string& stage, const TrainOptions& options) {
+  for (const StageInput& input : stageInputs()) {
+    if (input.stage != stage) continue;
+    const nlohmann::json recorded = recordedInput(run, input), wanted = input.get(options);
+    if (recorded.is_null() || recorded == wanted) continue;
     const auto text = [](const nlohmann::json& value) {
       return value.is_string() ? value.get<std::string>() : value.is_boolean() ? std::string(value ? "on" : "off") : value.dump();
     };
     throw fileError(run.folder() / "run.json",
-                    std::string("the ") + stage + " stage was trained with " + input.option + " " + text(*recorded) +
-                        ", not " + text(input.wanted) + ": train other inputs in a new --run (--geometry-from " +
-                        run.folder().string() + " keeps this geometry)");
+                    "the " + stage + " stage was trained with " + input.named + " " + text(recorded) + ", not " +
+                        text(wanted) + ": train other inputs in a new --run (--geometry-from " + run.folder().string() +
+                        " keeps this geometry)");
   }
 }
 
@@ -211,13 +241,23 @@ void evaluateGeometry(const Scene& scene, Run& run) {
 
 }  // namespace
 
+TrainOptions withRecordedInputs(const Run& run, const std::string& stage, TrainOptions options,
+                                const std::function<bool(const std::string& option)>& given) {
+  for (const StageInput& input : stageInputs()) {
+    if (input.stage != stage || given(input.option)) continue;
+    const nlohmann::json recorded = recordedInput(run, input);
+    if (!recorded.is_null()) input.set(options, recorded);
+  }
+  return options;
+}
+
 int scaledIterations(double training_pixels, int configured, int fewest) {
   const int scaled = static_cast<int>(std::lround(configured * training_pixels / kReferenceTrainingPixels));
   return std::clamp(scaled, std::min(fewest, configured), configured);
 }
 
 void trainGeometry(const Scene& scene, Run& run, const TrainOptions& options) {
-  requireRecordedInputs(run, "geometry", {{"the depth prior (--no-depth-prior)", "training.depth_prior", options.depth_prior}});
+  requireRecordedInputs(run, "geometry", options);
   if (run.stageDone("geometry") && run.findStage("geometry")->contains("held_out")) {
     skipDone(run, "geometry");
     return;
@@ -227,7 +267,7 @@ void trainGeometry(const Scene& scene, Run& run, const TrainOptions& options) {
 }
 
 void trainSemantic(const Scene& scene, Run& run, const TrainOptions& options) {
-  requireRecordedInputs(run, "semantic", {{"--semantic-labels", "labels", options.semantic_labels}});
+  requireRecordedInputs(run, "semantic", options);
   if (skipDone(run, "semantic")) return;
   requireGeometry(run, "semantic");
   nlohmann::json& record = run.stage("semantic");
@@ -320,10 +360,7 @@ nlohmann::json buildingPrototypes(const TrainedFields& geometry, const SceneBox&
 }  // namespace
 
 void trainInstance(const Scene& scene, Run& run, const TrainOptions& options) {
-  requireRecordedInputs(run, "instance",
-                        {{"--instance-labels", "labels", options.instance_labels},
-                         {"--semantic-labels", "semantic_labels", options.semantic_labels},
-                         {"--instance-method", "training.method", instanceMethodName(options.instance_method)}});
+  requireRecordedInputs(run, "instance", options);
   if (skipDone(run, "instance")) return;
   requireGeometry(run, "instance");
   nlohmann::json& record = run.stage("instance");

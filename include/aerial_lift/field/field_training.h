@@ -4,8 +4,10 @@
 // kill -9) continues from its last checkpoint, written atomically every few hundred iterations
 // and at the end of the stage.
 
-#include <nlohmann/json.hpp>
+#include <functional>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "aerial_lift/field/instance_trainer.h"
 
@@ -35,6 +37,11 @@ struct TrainOptions {
 // longer schedule, bounds its cost).
 constexpr double kReferenceTrainingPixels = 52.0 * 320.0 * 240.0;
 int scaledIterations(double training_pixels, int configured, int fewest);
+
+// `options` with the inputs a stage once begun was trained on (its depth prior; labels; method) in
+// place of those whose command-line option `given` says was not given ("--semantic-labels", ...).
+TrainOptions withRecordedInputs(const Run& run, const std::string& stage, TrainOptions options,
+                                const std::function<bool(const std::string& option)>& given);
 
 // Each stage resumes or skips when done; a stage once begun keeps the inputs it was trained on
 // (depth prior; semantic labels; instance labels, the semantic labels of its building mask and its
