@@ -165,6 +165,7 @@ class BuildingAnalyser {
 
     const std::vector<DetectedPlane> planes = detectRoofPlanes(roof, roof_normals, options_.planes);
     const RoofRaster raster = rasteriseRoof(building.footprint, roof, planes, options_.raster);
+    building.roof_parts = roofParts(raster, options_.roof_parts);
     std::vector<double> surface_z;
     for (float z : raster.z)
       if (!std::isnan(z)) surface_z.push_back(z);

@@ -76,6 +76,9 @@ void gradeQuality(Building& building, const QualityThresholds& t) {
     partial.push_back(percent(q.roof_nodata_fraction) + " of the roof without points");
   if (q.walls_seen_fraction && *q.walls_seen_fraction < t.min_walls_seen)
     partial.push_back(percent(*q.walls_seen_fraction) + " of the walls seen");
+  if (q.in_survey_area_by_a_roof_part)
+    partial.push_back("in the survey area by one of its " + std::to_string(building.roof_parts.size()) +
+                      " roof parts only (may hold more than one building)");
   if (q.lod12_validity != "valid") partial.push_back("LoD1.2 " + (q.lod12_validity.empty() ? "missing" : "invalid: " + q.lod12_validity));
   if (q.lod22_validity.empty()) partial.push_back("no LoD2.2 roof");
   else if (q.lod22_validity != "valid") partial.push_back("LoD2.2 invalid: " + q.lod22_validity);

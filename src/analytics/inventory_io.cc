@@ -14,7 +14,7 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kType = "aerial_lift building inventory";
-constexpr int kVersion = 3;  // 2: footprint ids and skipped footprints; 3: quality figures, survey edge
+constexpr int kVersion = 4;  // 2: footprint ids and skipped footprints; 3: quality figures, survey edge; 4: roof parts
 
 const char* surfaceName(SurfaceType surface) {
   switch (surface) {
@@ -66,6 +66,7 @@ json qualityToJson(const BuildingQuality& q) {
           {"photos", figure(q.photos)},
           {"walls_seen_fraction", figure(q.walls_seen_fraction)},
           {"in_survey_area", figure(q.in_survey_area)},
+          {"in_survey_area_by_a_roof_part", q.in_survey_area_by_a_roof_part},
           {"grade", q.grade},
           {"notes", q.notes}};
 }
@@ -78,6 +79,9 @@ json buildingToJson(const Building& b) {
                       {"slope_deg", p.slope_deg},
                       {"area_m2", p.area_m2},
                       {"points", p.points}});
+  json parts = json::array();
+  for (const RoofPart& p : b.roof_parts)
+    parts.push_back({{"centroid", {p.centroid.x(), p.centroid.y()}}, {"area_m2", p.area_m2}, {"roof_z_50p", p.roof_z_50p}});
   return {{"id", b.id},
           {"footprint_id", b.footprint_id},
           {"footprint", footprint},
@@ -96,6 +100,7 @@ json buildingToJson(const Building& b) {
           {"centroid", {{"lat", b.centroid.lat}, {"lon", b.centroid.lon}, {"height", b.centroid.height}}},
           {"roof_type", b.roof_type},
           {"roof_planes", planes},
+          {"roof_parts", parts},
           {"lod12", meshToJson(b.lod12)},
           {"lod22", b.lod22 ? meshToJson(*b.lod22) : json(nullptr)},
           {"quality", qualityToJson(b.quality)}};
@@ -225,6 +230,9 @@ class Reader {
       if (!inside.is_boolean()) fail(where + ".in_survey_area", "is neither true, false nor null");
       q.in_survey_area = inside.get<bool>();
     }
+    const json& by_a_part = member(value, "in_survey_area_by_a_roof_part", where);
+    if (!by_a_part.is_boolean()) fail(where + ".in_survey_area_by_a_roof_part", "is neither true nor false");
+    q.in_survey_area_by_a_roof_part = by_a_part.get<bool>();
     q.grade = text(member(value, "grade", where), where + ".grade");
     q.notes = text(member(value, "notes", where), where + ".notes");
     return q;
@@ -237,6 +245,15 @@ class Reader {
     survey.within = text(member(value, "within", where), where + ".within");
     survey.left_out = count(member(value, "left_out", where), where + ".left_out", std::numeric_limits<std::uint64_t>::max());
     return survey;
+  }
+
+  // The array `key` of `object`, each item read by read(item, "where.key[i]").
+  template <typename Item, typename ReadItem>
+  std::vector<Item> list(const json& object, const char* key, const std::string& where, ReadItem read) const {
+    const json& items = array(member(object, key, where), where + "." + key);
+    std::vector<Item> read_items;
+    for (std::size_t i = 0; i < items.size(); ++i) read_items.push_back(read(items[i], where + "." + key + "[" + std::to_string(i) + "]"));
+    return read_items;
   }
 
   Building building(const json& value, const std::string& where) const {
@@ -261,16 +278,21 @@ class Reader {
     b.centroid.lon = number(centroid, "lon", where + ".centroid");
     b.centroid.height = number(centroid, "height", where + ".centroid");
     b.roof_type = text(member(value, "roof_type", where), where + ".roof_type");
-    const json& planes = array(member(value, "roof_planes", where), where + ".roof_planes");
-    for (std::size_t i = 0; i < planes.size(); ++i) {
-      const std::string at = where + ".roof_planes[" + std::to_string(i) + "]";
+    b.roof_planes = list<RoofPlane>(value, "roof_planes", where, [&](const json& item, const std::string& at) {
       RoofPlane plane;
-      plane.plane = vector<4>(member(planes[i], "plane", at), at + ".plane");
-      plane.slope_deg = number(planes[i], "slope_deg", at);
-      plane.area_m2 = number(planes[i], "area_m2", at);
-      plane.points = count(member(planes[i], "points", at), at + ".points", std::numeric_limits<std::uint64_t>::max());
-      b.roof_planes.push_back(plane);
-    }
+      plane.plane = vector<4>(member(item, "plane", at), at + ".plane");
+      plane.slope_deg = number(item, "slope_deg", at);
+      plane.area_m2 = number(item, "area_m2", at);
+      plane.points = count(member(item, "points", at), at + ".points", std::numeric_limits<std::uint64_t>::max());
+      return plane;
+    });
+    b.roof_parts = list<RoofPart>(value, "roof_parts", where, [&](const json& item, const std::string& at) {
+      RoofPart part;
+      part.centroid = vector<2>(member(item, "centroid", at), at + ".centroid");
+      part.area_m2 = number(item, "area_m2", at);
+      part.roof_z_50p = number(item, "roof_z_50p", at);
+      return part;
+    });
     b.lod12 = mesh(member(value, "lod12", where), where + ".lod12");
     const json& lod22 = member(value, "lod22", where);
     if (!lod22.is_null()) b.lod22 = mesh(lod22, where + ".lod22");

@@ -40,6 +40,17 @@ std::optional<Polygon> groundFootprint(const View& view, double ground_z) {
   return polygon;
 }
 
+// Inside by its footprint centroid or, for a roof at several heights, by the centroid of one of
+// its parts: an id that holds a surveyed building and one outside is kept (flagged), not lost.
+void markInSurveyArea(Building& building, const MultiPolygon& area) {
+  BuildingQuality& q = building.quality;
+  q.in_survey_area = contains(area, centroid(building.footprint));
+  q.in_survey_area_by_a_roof_part = false;
+  if (*q.in_survey_area || building.roof_parts.size() < 2) return;
+  for (const RoofPart& part : building.roof_parts)
+    if (contains(area, part.centroid)) q.in_survey_area = q.in_survey_area_by_a_roof_part = true;
+}
+
 }  // namespace
 
 MultiPolygon surveyAreaOfPhotos(const std::vector<View>& views, double ground_z, const SurveyAreaOptions& options) {
@@ -69,8 +80,9 @@ void applySurveyEdge(BuildingInventory& inventory, const MultiPolygon& area, con
   std::vector<double> photos_inside;
   for (Building& building : inventory.buildings) {
     if (area.empty()) continue;
-    building.quality.in_survey_area = contains(area, centroid(building.footprint));
-    if (*building.quality.in_survey_area && building.quality.photos) photos_inside.push_back(*building.quality.photos);
+    markInSurveyArea(building, area);
+    const BuildingQuality& q = building.quality;
+    if (*q.in_survey_area && !q.in_survey_area_by_a_roof_part && q.photos) photos_inside.push_back(*q.photos);
   }
   QualityThresholds graded = thresholds;
   if (!photos_inside.empty())

@@ -52,6 +52,12 @@ void expectSame(const Building& a, const Building& b) {
     EXPECT_EQ(a.roof_planes[k].area_m2, b.roof_planes[k].area_m2);
     EXPECT_EQ(a.roof_planes[k].points, b.roof_planes[k].points);
   }
+  ASSERT_EQ(a.roof_parts.size(), b.roof_parts.size());
+  for (std::size_t k = 0; k < a.roof_parts.size(); ++k) {
+    EXPECT_EQ(a.roof_parts[k].centroid, b.roof_parts[k].centroid);
+    EXPECT_EQ(a.roof_parts[k].area_m2, b.roof_parts[k].area_m2);
+    EXPECT_EQ(a.roof_parts[k].roof_z_50p, b.roof_parts[k].roof_z_50p);
+  }
   expectSameMesh(a.lod12, b.lod12);
   ASSERT_EQ(a.lod22.has_value(), b.lod22.has_value());
   if (a.lod22) expectSameMesh(*a.lod22, *b.lod22);
@@ -66,6 +72,7 @@ void expectSame(const Building& a, const Building& b) {
   EXPECT_EQ(qa.photos, qb.photos);
   EXPECT_EQ(qa.walls_seen_fraction, qb.walls_seen_fraction);
   EXPECT_EQ(qa.in_survey_area, qb.in_survey_area);
+  EXPECT_EQ(qa.in_survey_area_by_a_roof_part, qb.in_survey_area_by_a_roof_part);
   EXPECT_EQ(qa.grade, qb.grade);
   EXPECT_EQ(qa.notes, qb.notes);
 }
@@ -88,6 +95,8 @@ TEST(InventoryIo, JsonRoundTripIsExact) {
   inventory.buildings[0].quality.photos = 12;
   inventory.buildings[0].quality.walls_seen_fraction = 0.625;
   inventory.buildings[0].quality.in_survey_area = false;
+  inventory.buildings[1].quality.in_survey_area = inventory.buildings[1].quality.in_survey_area_by_a_roof_part = true;
+  ASSERT_FALSE(inventory.buildings[1].roof_parts.empty());
   inventory.survey = {{testing::rectangle(-100, -100, 100, 100)}, "photos", "all", 7};
   ASSERT_TRUE(inventory.buildings[0].lod22.has_value());
   const nlohmann::json json = inventoryToJson(inventory);
@@ -133,10 +142,13 @@ TEST(InventoryIo, BadInputNamesTheProblem) {
   EXPECT_NE(errorOf(bad).find("inventory.type"), std::string::npos);
   bad = good;
   bad["version"] = 7;
-  EXPECT_NE(errorOf(bad).find("version 3"), std::string::npos);
+  EXPECT_NE(errorOf(bad).find("version 4"), std::string::npos);
   bad = good;
   bad["buildings"][0]["quality"]["in_survey_area"] = "maybe";
   EXPECT_EQ(errorOf(bad), "inventory.json: building 0.quality.in_survey_area: is neither true, false nor null");
+  bad = good;
+  bad["buildings"][0]["roof_parts"][0]["centroid"] = {1.0};
+  EXPECT_NE(errorOf(bad).find("building 0.roof_parts[0].centroid"), std::string::npos);
   bad = good;
   bad["buildings"][1].erase("ground_z");
   EXPECT_EQ(errorOf(bad), "inventory.json: building 1: has no \"ground_z\"");

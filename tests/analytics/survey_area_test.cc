@@ -151,5 +151,23 @@ TEST(SurveyEdge, KeepsTheSurveyedBuildingsAndFlagsTheEdge) {
   EXPECT_THROW(surveyWithinFromName("inside"), Error);
 }
 
+TEST(SurveyEdge, AnIdWithARoofPartInsideIsKeptAndFlagged) {
+  // The area ends at x = 100. Two touching houses in one id: its centroid (x = 105) outside, the
+  // lower house's roof part inside; a one-part building the same way across the edge stays out.
+  BuildingInventory inventory;
+  inventory.buildings = {box(1, 80, 0, 130, 10, 8), box(2, 80, 20, 130, 30, 8)};
+  for (Building& b : inventory.buildings) b.quality.photos = 3;
+  inventory.buildings[0].roof_parts = {{{115.0, 5.0}, 300.0, 12.0}, {{90.0, 5.0}, 200.0, 8.0}};
+  inventory.buildings[1].roof_parts = {{{105.0, 25.0}, 500.0, 8.0}};
+  applySurveyEdge(inventory, surveyAreaOfPhotos({nadirAt(0, 0)}, 0.0), "photos", SurveyWithin::survey);
+  ASSERT_EQ(inventory.buildings.size(), 1u);
+  const BuildingQuality& q = inventory.buildings[0].quality;
+  EXPECT_EQ(q.in_survey_area, true);
+  EXPECT_TRUE(q.in_survey_area_by_a_roof_part);
+  EXPECT_EQ(q.grade, "partial");
+  EXPECT_EQ(q.notes, "in the survey area by one of its 2 roof parts only (may hold more than one building)");
+  EXPECT_EQ(inventory.survey.left_out, 1u);
+}
+
 }  // namespace
 }  // namespace aerial_lift

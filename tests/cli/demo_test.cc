@@ -182,7 +182,7 @@ void expectOfficialFootprintsAndANationalGrid(const Demo& d) {
   ASSERT_NE(dataset, nullptr);
   EXPECT_STREQ(dataset->GetLayerByName("buildings")->GetSpatialRef()->GetAuthorityCode(nullptr), "4547");
   OGREnvelope envelope;
-  dataset->GetLayerByName("buildings")->GetExtent(&envelope);
+  ASSERT_EQ(dataset->GetLayerByName("buildings")->GetExtent(&envelope), OGRERR_NONE);
   EXPECT_NEAR(envelope.MinX, 494000, 3000);  // easting first, whatever the CRS's own axis order
   EXPECT_NEAR(envelope.MinY, 2494000, 3000);
   GDALClose(dataset);

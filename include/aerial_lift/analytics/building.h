@@ -34,6 +34,13 @@ struct RoofPlane {
   std::size_t points = 0;
 };
 
+// A region of the roof at its own height (roof_parts.h).
+struct RoofPart {
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  // ENU metres, of the part's cells
+  double area_m2 = 0.0;                                // in the ground plan
+  double roof_z_50p = 0.0;                             // median height of its cells
+};
+
 // How far a building's figures can be trusted (3DBAG's b3_* attributes): fit errors, validity, data
 // coverage and, for a cloud made from photos, how well the survey saw it. NaN / nullopt / empty
 // where a figure does not apply (no LoD2.2 roof, a cloud not made from photos, no survey area).
@@ -46,9 +53,10 @@ struct BuildingQuality {
   double mean_confidence = std::numeric_limits<double>::quiet_NaN();       // of its points' labels, 0..1
   std::optional<int> photos;                 // photos that see at least half its roof
   std::optional<double> walls_seen_fraction;  // share of its wall area seen by at least two photos
-  std::optional<bool> in_survey_area;        // footprint centroid inside the survey area
+  std::optional<bool> in_survey_area;        // footprint centroid, or a roof part's, inside the survey area
   std::string grade;                         // "complete", "partial" or "unreliable" (building_quality.h)
   std::string notes;                         // why it is not complete, "; "-separated
+  bool in_survey_area_by_a_roof_part = false;  // in the area by a roof part only: the id may hold a building outside too
 };
 
 struct Building {
@@ -67,6 +75,7 @@ struct Building {
   GeodeticPoint centroid;   // WGS 84 of the footprint centroid
   std::string roof_type;    // "flat" | "slanted" | "multiple"
   std::vector<RoofPlane> roof_planes;
+  std::vector<RoofPart> roof_parts;    // the roof's regions at clearly different heights, largest first
   BuildingMesh lod12;                  // footprint extruded from ground_z to roof_z_70p (always)
   std::optional<BuildingMesh> lod22;   // roof planes where they were found
   BuildingQuality quality;

@@ -13,6 +13,7 @@
 #include "aerial_lift/analytics/footprint.h"
 #include "aerial_lift/analytics/isolated_points.h"
 #include "aerial_lift/analytics/lod_meshes.h"
+#include "aerial_lift/analytics/roof_parts.h"
 #include "aerial_lift/analytics/roof_planes.h"
 #include "aerial_lift/analytics/roof_raster.h"
 #include "aerial_lift/analytics/roof_type.h"
@@ -38,6 +39,7 @@ struct BuildingAnalysisOptions {
   HeightOptions heights;         // ground buffer (4 m) and percentile, roof outliers, robust ends
   RoofPlaneOptions planes;       // region-growing thresholds
   RoofRasterOptions raster;      // 0.5 m cells for volume and roof area
+  RoofPartOptions roof_parts;    // the raster's regions at clearly different heights
   RoofTypeOptions roof_type;
   Lod22Options lod22;
   double lod12_min_height_m = 0.5;  // LoD1.2 prisms are at least this tall

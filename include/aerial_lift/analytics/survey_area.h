@@ -29,7 +29,8 @@ enum class SurveyWithin { survey, all };
 SurveyWithin surveyWithinFromName(const std::string& name);
 std::string surveyWithinName(SurveyWithin within);
 
-// Marks each building inside `area` or not (its footprint centroid), grades every building again
+// Marks each building inside `area` or not (its footprint centroid; for a roof at several heights
+// also the centroid of any of its parts, which leaves the building partial at best), grades every building again
 // (outside the area, a building whose roof at least as many photos see as see the roofs of three
 // quarters of the buildings inside may be complete; the rest are partial at best) and, with
 // SurveyWithin::survey, leaves out the buildings outside that are not complete (counted in
