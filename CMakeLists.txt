@@ -17,6 +17,7 @@ option(AERIAL_LIFT_BUILD_TESTS "Build the GoogleTest suite" ON)
 
 include(cmake/Dependencies.cmake)
 include(cmake/Targets.cmake)
+include(cmake/Sanitizers.cmake)
 
 add_subdirectory(geo)
 add_subdirectory(src)
@@ -24,6 +25,7 @@ add_subdirectory(exporters)
 add_subdirectory(samples)
 add_subdirectory(src/cli)
 add_subdirectory(bench)
+add_subdirectory(fuzz)
 
 if(AERIAL_LIFT_BUILD_TESTS)
   enable_testing()

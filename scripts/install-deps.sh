@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Installs everything aerial_lift needs on a fresh Debian 12 machine: the build toolchain, the
-# libraries (all Debian packages), COLMAP (structure from motion for `reconstruct`), the tools the
-# test suite checks our files with (Draco, GDAL, PROJ, exiftool, PostGIS, Chromium) and the npm
-# packages of tests/js. Run as root; as another user it calls sudo.
+# Installs everything aerial_lift needs on a fresh Debian 12 machine: the build toolchain (and clang
+# with libFuzzer for the fuzz targets), the libraries (all Debian packages), COLMAP (structure from
+# motion for `reconstruct`), the tools the test suite checks our files with (Draco, GDAL, PROJ,
+# exiftool, PostGIS, Chromium) and the npm packages of tests/js. Run as root; as another user it
+# calls sudo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -12,7 +13,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update
 $SUDO apt-get install -y --no-install-recommends \
-  build-essential cmake ninja-build pkg-config git ca-certificates \
+  build-essential cmake ninja-build pkg-config git ca-certificates clang libclang-rt-14-dev \
   libpcl-dev libcgal-dev libgeographiclib-dev libopenmesh-dev libdraco-dev libeigen3-dev \
   libopencv-dev libtbb-dev libgdal-dev nlohmann-json3-dev libcli11-dev libembree-dev \
   libnanoflann-dev libgtest-dev libgmock-dev libpq-dev libexiv2-dev libopenmpi-dev openmpi-bin \

@@ -62,8 +62,14 @@ InstancePrototypes InstancePrototypes::fromJson(const nlohmann::json& json, int 
   InstancePrototypes prototypes;
   prototypes.centroids_.resize(dimensions, static_cast<Eigen::Index>(json.size()));
   for (std::size_t c = 0; c < json.size(); ++c) {
-    const auto centroid = json[c].at("centroid").get<std::vector<float>>();
-    const auto extent = json[c].at("extent_m").get<std::vector<double>>();
+    std::vector<float> centroid;
+    std::vector<double> extent;
+    try {
+      centroid = json[c].at("centroid").get<std::vector<float>>();
+      extent = json[c].at("extent_m").get<std::vector<double>>();
+    } catch (const nlohmann::json::exception& e) {
+      throw Error("instance prototypes: prototype " + std::to_string(c) + ": " + e.what());
+    }
     if (static_cast<int>(centroid.size()) != dimensions || extent.size() != 4)
       throw Error("instance prototypes: prototype " + std::to_string(c) + " has a centroid of " +
                   std::to_string(centroid.size()) + " values (expected " + std::to_string(dimensions) +

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <sstream>
 
 #include "aerial_lift/core/error.h"
@@ -93,7 +94,13 @@ double loadScalar(const unsigned char* p, PlyScalar type, bool swap) {
   return 0;
 }
 
-std::uint8_t toByte(double v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0, 255.0)); }
+// A stored value as an unsigned integer: below 0 (and NaN) is 0, above the type's range its largest.
+template <typename T>
+T clampedTo(double v) {
+  constexpr double kMax = static_cast<double>(std::numeric_limits<T>::max());
+  return !(v > 0.0) ? T{0} : v >= kMax ? std::numeric_limits<T>::max() : static_cast<T>(v);
+}
+std::uint8_t toByte(double v) { return clampedTo<std::uint8_t>(v); }
 
 void store(Target target, double value, std::size_t i, PointChunk& chunk) {
   switch (target) {
@@ -107,7 +114,7 @@ void store(Target target, double value, std::size_t i, PointChunk& chunk) {
     case Target::Green: chunk.colors[i][1] = toByte(value); break;
     case Target::Blue: chunk.colors[i][2] = toByte(value); break;
     case Target::Class: chunk.classes[i] = toByte(value); break;
-    case Target::BuildingId: chunk.building_ids[i] = static_cast<std::uint32_t>(std::max(0.0, value)); break;
+    case Target::BuildingId: chunk.building_ids[i] = clampedTo<std::uint32_t>(value); break;
     case Target::Confidence: chunk.confidences[i] = toByte(value); break;
     case Target::Skip: break;
   }
@@ -206,6 +213,15 @@ void PlyReader::parseHeader() {
   }
   if (!has[0] || !has[1] || !has[2]) throw fileError(path_, "vertices lack x, y or z");
   record_size_ = offset;
+  // A colour or normal needs all three of its properties and a confidence a label beside it: a
+  // property whose group the chunks do not carry is skipped.
+  for (const Column& c : columns_) has_labels_ |= c.target == Target::Class || c.target == Target::BuildingId;
+  const bool colors = hasColors(), normals = hasNormals();
+  for (Column& c : columns_) {
+    const bool colour = c.target == Target::Red || c.target == Target::Green || c.target == Target::Blue;
+    const bool normal = c.target == Target::NX || c.target == Target::NY || c.target == Target::NZ;
+    if ((colour && !colors) || (normal && !normals) || (c.target == Target::Confidence && !has_labels_)) c.target = Target::Skip;
+  }
   if (format_ != Format::Ascii) {
     std::error_code ec;
     const auto file_size = std::filesystem::file_size(path_, ec);
@@ -251,10 +267,8 @@ void PlyReader::decodeAscii(const std::string& line, std::size_t index, PointChu
 bool PlyReader::read(std::size_t max_points, PointChunk& chunk) {
   const std::uint64_t left = vertex_count_ - vertices_read_;
   const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(left, max_points));
-  bool labels = false;
-  for (const Column& c : columns_) labels |= c.target == Target::Class || c.target == Target::BuildingId;
   chunk.clear();
-  chunk.resize(n, hasNormals(), hasColors(), labels);
+  chunk.resize(n, hasNormals(), hasColors(), has_labels_);
   if (n == 0) return false;
   if (format_ == Format::Ascii) {
     std::string line;

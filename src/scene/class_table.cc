@@ -1,5 +1,7 @@
 #include "aerial_lift/scene/class_table.h"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "aerial_lift/core/error.h"
@@ -43,12 +45,17 @@ ClassTable ClassTable::fromJson(const nlohmann::json& json, const std::string& s
     ClassInfo info;
     info.id = id;
     info.name = entry["name"].get<std::string>();
-    info.las_code = entry.value("las_class", 1);
-    if (info.las_code < 0 || info.las_code > 255)
-      throw fail("las_class of \"" + info.name + "\" must be 0..255");
+    const auto is_byte = [](const nlohmann::json& v) {
+      return v.is_number_integer() && v.get<std::int64_t>() >= 0 && v.get<std::int64_t>() <= 255;
+    };
+    if (entry.contains("las_class")) {
+      if (!is_byte(entry["las_class"])) throw fail("las_class of \"" + info.name + "\" must be an integer 0..255");
+      info.las_code = entry["las_class"].get<int>();
+    }
     if (entry.contains("color")) {
       const auto& c = entry["color"];
-      if (!c.is_array() || c.size() != 3) throw fail("color of \"" + info.name + "\" must be [r,g,b]");
+      if (!c.is_array() || c.size() != 3 || !std::all_of(c.begin(), c.end(), is_byte))
+        throw fail("color of \"" + info.name + "\" must be [r,g,b], each 0..255");
       for (int k = 0; k < 3; ++k) info.color[k] = static_cast<std::uint8_t>(c[k].get<int>());
     }
     table.classes_[id] = info;

@@ -15,7 +15,7 @@ ColmapArrayHeader readColmapArrayHeader(const std::filesystem::path& path) {
       if (reader.remaining() == 0) throw reader.error("truncated depth map header");
       const char c = reader.read<char>("depth map header");
       if (c == '&') break;
-      if (c < '0' || c > '9' || digits.size() > 9)
+      if (c < '0' || c > '9' || digits.size() == 9)  // at most 9 digits: an int
         throw reader.error("not a COLMAP depth map (header must be \"width&height&channels&\")");
       digits.push_back(c);
     }

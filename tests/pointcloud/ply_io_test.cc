@@ -107,5 +107,40 @@ TEST(Ply, CorruptFilesAreClearErrors) {
   EXPECT_THROW(PlyReader(dir / "h.ply"), Error);
 }
 
+// Found by fuzzing (fuzz/regressions/ply_reader): a colour or normal with one of its three
+// properties missing, or a confidence without a label, once wrote into a chunk without room for it.
+TEST(Ply, APartialColourNormalOrLabelGroupIsSkipped) {
+  testing::TempDir dir;
+  std::ofstream(dir / "p.ply") << "ply\nformat ascii 1.0\nelement vertex 2\n"
+                                  "property float x\nproperty float y\nproperty float z\n"
+                                  "property uchar red\nproperty uchar green\nproperty float nx\nproperty float ny\n"
+                                  "property uchar confidence\nend_header\n"
+                                  "1 2 3 10 20 0.5 0.5 200\n4 5 6 30 40 0 1 100\n";
+  PlyReader reader(dir / "p.ply");
+  EXPECT_FALSE(reader.hasColors());
+  EXPECT_FALSE(reader.hasNormals());
+  PointChunk chunk;
+  ASSERT_TRUE(reader.read(100, chunk));
+  ASSERT_EQ(chunk.size(), 2u);
+  EXPECT_EQ(chunk.positions[1], Eigen::Vector3d(4, 5, 6));
+  EXPECT_TRUE(chunk.colors.empty());
+  EXPECT_TRUE(chunk.normals.empty());
+  EXPECT_TRUE(chunk.confidences.empty());
+}
+
+// Found by fuzzing: a label beyond its type's range (or NaN) was cast as it was (undefined).
+TEST(Ply, LabelsBeyondTheirRangeAreClamped) {
+  testing::TempDir dir;
+  std::ofstream(dir / "l.ply") << "ply\nformat ascii 1.0\nelement vertex 3\n"
+                                  "property float x\nproperty float y\nproperty float z\n"
+                                  "property float class\nproperty double building_id\nend_header\n"
+                                  "0 0 0 300 1e20\n0 0 1 -4 -5\n0 0 2 nan nan\n";
+  PlyReader reader(dir / "l.ply");
+  PointChunk chunk;
+  ASSERT_TRUE(reader.read(100, chunk));
+  EXPECT_EQ(chunk.classes, (std::vector<std::uint8_t>{255, 0, 0}));
+  EXPECT_EQ(chunk.building_ids, (std::vector<std::uint32_t>{4294967295u, 0, 0}));
+}
+
 }  // namespace
 }  // namespace aerial_lift

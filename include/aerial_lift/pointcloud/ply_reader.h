@@ -63,6 +63,7 @@ class PlyReader : public PointSource {
   // Where each property of the vertex lands in a chunk (see ply_reader.cc).
   struct Column;
   std::vector<Column> columns_;
+  bool has_labels_ = false;  // a class or building_id property: chunks carry labels
   std::vector<unsigned char> buffer_;
 };
 

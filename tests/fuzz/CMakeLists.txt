@@ -1,0 +1,3 @@
+aerial_lift_test(fuzz_tests
+  SOURCES fuzz_regressions_test.cc
+  DEPENDS aerial_lift_fuzzed_readers)
