@@ -9,6 +9,7 @@
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/progress.h"
 #include "aerial_lift/field/run.h"
+#include "aerial_lift/field/run_lock.h"
 #include "aerial_lift/ingest/classified_tiles.h"
 #include "aerial_lift/lift/labelled_points.h"
 #include "aerial_lift/lift/run_footprints.h"
@@ -51,6 +52,7 @@ Run ingestPoints(const AnalyseOptions& o) {
     files.push_back({{"path", fs::absolute(tile.path).lexically_normal().string()}, {"points", tile.points}, {"crs", tile.crs}});
   Run run = Run::openOrCreateForPoints(
       o.out, {{"points", files}, {"crs", cloud.crs.code()}, {"class_map", o.class_map}, {"las_codes", lasCodeCounts(cloud)}});
+  const RunLock lock(run.folder());
   writeRunFrame(run, {*cloud.georeference, classes});
   recordCoverage(run, cloud.coverage);
   cloud.points.confidences.assign(cloud.points.size(), 255);  // the classification is given, not inferred
@@ -123,6 +125,7 @@ void setupAnalyse(CLI::App& app, const GlobalOptions&) {
       throw Error("analyse RUN: --out, --crs and --class-map are for --points (the run keeps its own)");
     o->survey.within = surveyWithinFromName(o->within);
     Run run = o->points.empty() ? Run::open(o->run) : ingestPoints(*o);
+    const RunLock lock(run.folder());
     const RunFrame frame = openRunFrame(run);
     if (!o->survey.area.empty() && o->points.empty()) readSurveyArea(o->survey.area, runCoverage(run), frame);
     if (!o->footprints.empty()) {

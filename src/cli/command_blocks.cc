@@ -13,6 +13,7 @@
 #include "aerial_lift/core/json_file.h"
 #include "aerial_lift/core/progress.h"
 #include "aerial_lift/field/run.h"
+#include "aerial_lift/field/run_lock.h"
 #include "aerial_lift/scene/scene.h"
 #include "command.h"
 
@@ -59,6 +60,7 @@ void setupBlocks(CLI::App& app, const GlobalOptions&) {
     const bool replan = block_size->count() + max_photos->count() + margin->count() > 0;
     const Scene scene = Scene::open(o->scene);
     const Run run = Run::openOrCreate(o->run, scene, o->seed);
+    const RunLock lock(run.folder());
     const std::filesystem::path path = blockPlanPath(run.folder());
     if (replan && std::filesystem::exists(run.folder() / "blocks"))
       throw fileError(path, "its blocks have started (" + (run.folder() / "blocks").string() +

@@ -15,6 +15,7 @@
 #include "aerial_lift/eval/scene_evaluation.h"
 #include "aerial_lift/field/field_training.h"
 #include "aerial_lift/field/run.h"
+#include "aerial_lift/field/run_lock.h"
 #include "aerial_lift/fusion/instance_grouping.h"
 #include "aerial_lift/fusion/semantic_fusion.h"
 #include "aerial_lift/lift/run_frame.h"
@@ -90,6 +91,7 @@ void runDemo(const DemoOptions& o) {
   });
   const Scene scene = Scene::open(scene_path);
   Run run = Run::openOrCreate(run_path, scene, o.seed);
+  const RunLock lock(run.folder());
   TrainOptions train;
   train.iterations = o.iterations;
   train.time_budget_seconds = o.time_budget;

@@ -5,6 +5,7 @@
 
 #include "aerial_lift/densify/field_dense_cloud.h"
 #include "aerial_lift/field/run.h"
+#include "aerial_lift/field/run_lock.h"
 #include "aerial_lift/scene/scene.h"
 #include "command.h"
 
@@ -27,6 +28,7 @@ void setupDensify(CLI::App& app, const GlobalOptions&) {
   command->callback([o] {
     const Scene scene = Scene::open(o->scene, {false});
     Run run = Run::open(o->run);
+    const RunLock lock(run.folder());
     densifyRun(scene, run, o->cloud);
   });
 }

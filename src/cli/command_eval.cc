@@ -11,6 +11,7 @@
 #include "aerial_lift/core/json_file.h"
 #include "aerial_lift/eval/scene_evaluation.h"
 #include "aerial_lift/field/run.h"
+#include "aerial_lift/field/run_lock.h"
 #include "aerial_lift/scene/scene.h"
 #include "command.h"
 
@@ -117,6 +118,7 @@ void setupEval(CLI::App& app, const GlobalOptions&) {
     const Scene scene = Scene::open(o->scene, {false});
     std::unique_ptr<Run> run;
     if (!o->run.empty()) run = std::make_unique<Run>(Run::open(o->run));
+    const std::optional<RunLock> lock = run ? std::make_optional<RunLock>(run->folder()) : std::nullopt;
     std::optional<BlockPlan> seams;
     const fs::path plan_path = !o->seams.empty() ? fs::path(o->seams) : run ? blockPlanPath(run->folder()) : fs::path();
     if (!plan_path.empty() && (!o->seams.empty() || fs::exists(plan_path))) seams = readBlockPlan(plan_path);

@@ -5,6 +5,7 @@
 
 #include "aerial_lift/core/progress.h"
 #include "aerial_lift/field/run.h"
+#include "aerial_lift/field/run_lock.h"
 #include "aerial_lift/lift/run_frame.h"
 #include "command.h"
 #include "run_export.h"
@@ -28,6 +29,7 @@ void setupExport(CLI::App& app, const GlobalOptions&) {
   command->add_option("--table", o->second.table, "PostGIS table (created when missing)");
   command->callback([o] {
     Run run = Run::open(o->first);
+    const RunLock lock(run.folder());
     Progress::message("export", exportRun(run, openRunFrame(run), o->second));
   });
 }

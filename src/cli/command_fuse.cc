@@ -6,6 +6,7 @@
 
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/field/run.h"
+#include "aerial_lift/field/run_lock.h"
 #include "aerial_lift/fusion/semantic_fusion.h"
 #include "aerial_lift/scene/scene.h"
 #include "command.h"
@@ -49,6 +50,7 @@ void setupFuse(CLI::App& app, const GlobalOptions&) {
     const Scene scene = Scene::open(o->scene, {false});
     if (o->fusion.segmenter.empty()) o->fusion.segmenter = syntheticSegmenter(o->scene);
     Run run = Run::open(o->run);
+    const RunLock lock(run.folder());
     fuseSemanticLabels(scene, run, o->fusion);
   });
 }

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "aerial_lift/field/run.h"
+#include "aerial_lift/field/run_lock.h"
 #include "aerial_lift/fusion/instance_grouping.h"
 #include "aerial_lift/scene/scene.h"
 #include "command.h"
@@ -34,6 +35,7 @@ void setupGroup(CLI::App& app, const GlobalOptions&) {
   command->callback([o] {
     const Scene scene = Scene::open(o->scene, {false});
     Run run = Run::open(o->run);
+    const RunLock lock(run.folder());
     groupInstanceLabels(scene, run, o->grouping);
   });
 }

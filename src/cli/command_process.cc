@@ -31,6 +31,7 @@
 #include "aerial_lift/densify/field_dense_cloud.h"
 #include "aerial_lift/distributed/block_queue.h"
 #include "aerial_lift/field/run.h"
+#include "aerial_lift/field/run_lock.h"
 #include "aerial_lift/fusion/photo_labels.h"
 #include "aerial_lift/lift/run_footprints.h"
 #include "aerial_lift/lift/run_frame.h"
@@ -153,6 +154,7 @@ void processWholeScene(const ProcessOptions& o) {
   ProcessReport report;
   Scene scene = Scene::open(o.scene);
   Run run = Run::openOrCreate(o.run, scene, o.seed);
+  const RunLock lock(run.folder());
   labelPhotos(scene, o, clock);
   const FieldStageOptions stages = fieldStageOptions(scene, o);
   reportSkippedStages(stages, report);
@@ -194,6 +196,7 @@ void processBlock(const Scene& scene, const Run& run, const BlockPlan& plan, con
                               " photos, " + blockStatus(run, block.id).text);
   const Scene block_scene = blockScene(scene, block);
   Run block_run = openBlockRun(run, block_scene, plan, block);
+  const RunLock lock(block_run.folder());
   block_run.setRecord("failure", nullptr);  // a failure of an earlier run is history once the block runs again
   block_run.save();
   StageClock clock(name);
@@ -235,6 +238,7 @@ nlohmann::json blockTimes(const Run& run, const BlockPlan& plan) {
 struct BlockWork {
   std::optional<Scene> scene;
   std::optional<Run> run;
+  std::optional<RunLock> lock;  // the leader's, on the run
   FieldStageOptions stages;
 };
 
@@ -247,6 +251,9 @@ void leadBlocks(const ProcessOptions& o, BlockQueue& queue, BlockWork& work, Sta
     if (!work.scene->hasDensePoints())  // before the run folder is made
       throw fileError(o.scene, "has no dense cloud: a survey in blocks labels the scene's dense points (dense.ply or dense.las)");
     work.run = Run::openOrCreate(o.run, *work.scene, o.seed);
+    // The survey's run is the leader's alone; a single block (--block, a scheduler's job) changes
+    // only its block's folder, which processBlock holds.
+    if (o.block < 0) work.lock.emplace(work.run->folder());
     const BlockPlan plan = runPlan(*work.scene, *work.run, o);
     if (o.block >= static_cast<int>(plan.blocks.size()))
       throw fileError(blockPlanPath(work.run->folder()), "has no block " + std::to_string(o.block) + " (blocks 0-" +

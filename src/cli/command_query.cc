@@ -5,6 +5,7 @@
 
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/field/run.h"
+#include "aerial_lift/field/run_lock.h"
 #include "aerial_lift/lift/run_footprints.h"
 #include "aerial_lift/lift/run_frame.h"
 #include "aerial_lift/lift/run_query.h"
@@ -37,6 +38,7 @@ void setupQuery(CLI::App& app, const GlobalOptions&) {
     if (o->forget_footprints && !o->footprints.empty()) throw Error("query: --footprints and --no-footprints exclude each other");
     const Scene scene = Scene::open(o->scene, {false});
     Run run = Run::open(o->run);
+    const RunLock lock(run.folder());
     if (o->forget_footprints) recordFootprints(run, std::nullopt);
     if (!o->footprints.empty()) {
       const FootprintSource footprints{o->footprints, o->footprint_id};

@@ -7,6 +7,7 @@
 #include "aerial_lift/core/json_file.h"
 #include "aerial_lift/field/field_training.h"
 #include "aerial_lift/field/run.h"
+#include "aerial_lift/field/run_lock.h"
 #include "aerial_lift/scene/scene.h"
 #include "command.h"
 
@@ -65,6 +66,7 @@ void setupTrain(CLI::App& app, const GlobalOptions&) {
     if (!o->config_file.empty()) o->train.config = readJsonFile(o->config_file);
     o->train.instance_method = instanceMethodFromName(o->instance_method);
     Run run = Run::openOrCreate(o->run, scene, o->seed);
+    const RunLock lock(run.folder());
     if (!o->geometry_from.empty()) copyGeometry(o->geometry_from, run);
     const bool all = o->stage == "all";
     const auto given = [command](const std::string& option) { return command->count(option) > 0; };

@@ -16,8 +16,11 @@
 #include <map>
 #include <memory>
 
+#include <unistd.h>
+
 #include "aerial_lift/analytics/inventory_io.h"
 #include "aerial_lift/core/json_file.h"
+#include "aerial_lift/field/run_lock.h"
 #include "aerial_lift/pointcloud/las_reader.h"
 #include "las_js_check.h"
 #include "las_tiles.h"
@@ -371,6 +374,30 @@ TEST(DelftLidar, FootprintsComeAndGoAndABadSourceLeavesTheRunAsItWas) {
   const auto ignored = analyse({run.string(), "--crs", "EPSG:28992"});
   EXPECT_NE(ignored.exit_code, 0);
   EXPECT_NE(ignored.err.find("are for --points"), std::string::npos) << ignored.err;
+}
+
+TEST(DelftLidar, ARunInUseByAnotherProcessIsRefusedAndLeftAsItWas) {
+  testing::TempDir dir;
+  const fs::path run = dir / "run";
+  ASSERT_EQ(analyse({"--points", kTile, "--crs", "EPSG:7415", "--out", run.string()}).exit_code, 0);
+  const std::string inventory = readJsonFile(run / "buildings" / "inventory.json").dump();
+  const std::string record = readJsonFile(run / "run.json").dump();
+  {
+    const RunLock held(run);  // this test process is the other writer
+    const auto refused = analyse({run.string(), "--footprints", kFootprints, "--footprint-id", "identificatiebagpnd"});
+    EXPECT_NE(refused.exit_code, 0);
+    // One line naming the run and the holder (this test's pid and command line).
+    const std::string prefix = "aerial_lift: error: " + run.string() + ": in use by another aerial_lift process (pid " + std::to_string(::getpid()) + ": ";
+    const std::string suffix = "); wait for it to finish or stop it\n";
+    EXPECT_EQ(refused.err.rfind(prefix, 0), 0u) << refused.err;
+    ASSERT_GE(refused.err.size(), suffix.size());
+    EXPECT_EQ(refused.err.substr(refused.err.size() - suffix.size()), suffix) << refused.err;
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+    EXPECT_EQ(readJsonFile(run / "buildings" / "inventory.json").dump(), inventory);
+    EXPECT_EQ(readJsonFile(run / "run.json").dump(), record);
+  }
+  const auto after = analyse({run.string(), "--footprints", kFootprints, "--footprint-id", "identificatiebagpnd"});
+  EXPECT_EQ(after.exit_code, 0) << after.err;
 }
 
 TEST(DelftLidar, AFileWithoutCrsAndNoCrsOptionIsAOneLineError) {
