@@ -1,12 +1,15 @@
 // writePostgis against a real throwaway PostgreSQL 15 + PostGIS server: rows, SRID, geometry
 // types, areas, closed solids and attribute values read back with psql; exporting a run again
-// replaces its rows; a table of another SRID or a database without PostGIS is a clear error that
-// changes nothing.
+// replaces its rows; a table of another SRID, a database without PostGIS, an unknown role or an
+// unreachable server is a one-line error that changes nothing; a connection cut in the middle of a
+// feed leaves the table as it was.
 #include "aerial_lift/exporters/postgis_writer.h"
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <memory>
+#include <thread>
 
 #include "aerial_lift/core/error.h"
 #include "building_test_inventory.h"
@@ -115,6 +118,66 @@ TEST_F(PostgisWriter, DatabaseWithoutPostgisAndBadTableNamesAreClearErrors) {
   const BuildingExportContext no_run{inventory, georeference, utmCrs(49, true), "", {}, ""};
   EXPECT_THROW(writePostgis(server_->dsn(), no_run), Error);
   EXPECT_EQ(server_->query("SELECT count(*) FROM pg_tables WHERE tablename = 'aerial_lift_buildings'", "plain"), "0\n");
+}
+
+// The message of the Error `write` throws ("" when none): one line.
+template <typename Write>
+std::string errorOf(Write write) {
+  try {
+    write();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(PostgisWriter, AnUnknownRoleAndAnUnreachableServerAreOneLineErrors) {
+  const Georeference georeference = testing::shenzhenGeoreference();
+  const BuildingInventory inventory = testing::testInventory(georeference);
+  const BuildingExportContext context{inventory, georeference, utmCrs(49, true), "run", {}, ""};
+  const std::string role = errorOf([&] { writePostgis(server_->dsn() + " user=nobody", context); });
+  EXPECT_NE(role.find("cannot connect: "), std::string::npos) << role;
+  EXPECT_NE(role.find("role \"nobody\" does not exist"), std::string::npos) << role;
+  EXPECT_EQ(role.find('\n'), std::string::npos) << role;
+  // Nothing listens on port 1.
+  const std::string refused = errorOf([&] { writePostgis("host=127.0.0.1 port=1 dbname=gis", context); });
+  EXPECT_EQ(refused.rfind("PostgreSQL host=127.0.0.1 port=1 dbname=gis: cannot connect: ", 0), 0u) << refused;
+  EXPECT_EQ(refused.find('\n'), std::string::npos) << refused;
+}
+
+TEST_F(PostgisWriter, AConnectionCutMidFeedLeavesTheTableAsItWas) {
+  const Georeference georeference = testing::shenzhenGeoreference();
+  BuildingInventory inventory = testing::testInventory(georeference);
+  const BuildingExportContext first{inventory, georeference, utmCrs(49, true), "run-c", {}, "first feed"};
+  writePostgis(server_->dsn(), first, "cut_feed");
+  const std::string rows = "SELECT run_id, building_id, software FROM cut_feed ORDER BY building_id";
+  const std::string before = server_->query(rows);
+  ASSERT_EQ(before, "run-c|1|first feed\nrun-c|2|first feed\nrun-c|3|first feed\n");
+
+  // Every row of the next feed waits a second in a trigger: time to end its connection there, as a
+  // server going away would, after its DELETE of the run's old rows and while it inserts.
+  server_->query("CREATE FUNCTION slow_insert() RETURNS trigger LANGUAGE plpgsql AS "
+                 "$$ BEGIN PERFORM pg_sleep(1); RETURN NEW; END $$");
+  server_->query("CREATE TRIGGER slow BEFORE INSERT ON cut_feed FOR EACH ROW EXECUTE FUNCTION slow_insert()");
+  inventory.buildings.pop_back();
+  const BuildingExportContext second{inventory, georeference, utmCrs(49, true), "run-c", {}, "second feed"};
+  std::string error;
+  std::thread feed([&] { error = errorOf([&] { writePostgis(server_->dsn(), second, "cut_feed"); }); });
+  std::string cut;
+  for (int attempt = 0; attempt < 200 && cut != "t\n"; ++attempt) {
+    cut = server_->query("SELECT coalesce(bool_or(pg_terminate_backend(pid)), false) FROM pg_stat_activity "
+                         "WHERE application_name = 'aerial_lift' AND wait_event = 'PgSleep'");
+    if (cut != "t\n") std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  feed.join();
+  server_->query("DROP TRIGGER slow ON cut_feed");
+  EXPECT_EQ(cut, "t\n");
+  EXPECT_EQ(error.rfind("PostgreSQL " + server_->dsn() + ": ", 0), 0u) << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  EXPECT_EQ(server_->query(rows), before);
+  // The same feed once the server is back replaces the rows.
+  writePostgis(server_->dsn(), second, "cut_feed");
+  EXPECT_EQ(server_->query(rows), "run-c|1|second feed\nrun-c|2|second feed\n");
 }
 
 }  // namespace
