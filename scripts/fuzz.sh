@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Fuzzes every reader of outside data (fuzz/): builds the libFuzzer targets with clang,
 # AddressSanitizer and UndefinedBehaviorSanitizer into build-fuzz/, seeds each target's corpus
-# (build-fuzz/corpus/TARGET, kept between runs) from ../shared/data/las, the mini scene and
-# fuzz/seeds (with the inputs of past findings, fuzz/regressions), and runs each for SECONDS (default 60). A crash, a sanitizer report, an input that
-# takes over 10 s or an allocation over 512 MB fails the run; the input is kept under
-# build-fuzz/findings/TARGET/ and its name printed.
+# (build-fuzz/corpus/TARGET, kept between runs) from ../shared/data/las, the mini scene, fuzz/seeds
+# and the inputs of past findings (fuzz/regressions), and runs each for SECONDS (default 60). A
+# crash, a sanitizer report, an input that takes over 10 s or an allocation over 512 MB fails the
+# run; the input is kept under build-fuzz/findings/TARGET/ and its name printed, and each target's
+# executions and coverage are printed.
 # Usage: scripts/fuzz.sh [SECONDS | --runs N] [TARGET...]   (targets: the reader names of
 # fuzz/fuzzed_readers.cc). --runs N: N inputs per target from a fixed random seed, the same inputs
 # on every machine with the same corpus (the test command's short run).
@@ -48,8 +49,8 @@ for target in "${targets[@]}"; do
     if [ -d "fuzz/$kind/$target" ]; then seed "$target" fuzz/"$kind"/"$target"/*; fi
   done
 done
-# LAS files under 1 MB (larger ones only slow the mutations down), valid and malformed.
-seed las_reader $(find ../shared/data/las -name '*.las' -size -1M 2>/dev/null)
+# LAS files up to 128 kB (larger ones only slow the mutations down), valid and malformed.
+seed las_reader $(find ../shared/data/las -name '*.las' -size -129k 2>/dev/null)
 seed ply_reader "$mini/dense.ply"
 seed colmap_depth "$mini"/depth/*.bin
 seed sam_png "$mini"/labels/sam/*.png "$mini"/labels/semantic/img_1.png
@@ -65,19 +66,31 @@ if command -v colmap >/dev/null 2>&1 && [ ! -s "$build/corpus/colmap_binary/mini
   rm -rf "$binary"
 fi
 
+# Inputs as long as the seeds of a LAS file (its points and EVLRs lie past the first 4 kB, where
+# libFuzzer stops by default); the other readers keep the default.
+max_len() { if [ "$1" = las_reader ]; then echo -max_len=131072; fi; }
+# "executions N, coverage E edges (F features), corpus C inputs" of a finished target.
+summary() {
+  local log="$build/findings/$1/log.txt"
+  local runs done
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+  done=$(grep -E '^#[0-9]+ +DONE' "$log" | tail -1)
+  echo "fuzz: $1: $runs executions, coverage $(sed -n 's/.*cov: \([0-9]*\) ft: \([0-9]*\) corp: \([0-9]*\).*/\1 edges (\2 features), corpus \3 inputs/p' <<<"$done")"
+}
+
 failed=()
 for target in "${targets[@]}"; do
   mkdir -p "$build/corpus/$target" "$build/findings/$target"
   echo "fuzz: $target, $what" >&2
   if ! (cd "$build/findings/$target" && \
         ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 UBSAN_OPTIONS=print_stacktrace=1 \
-        "../../fuzz/fuzz_$target" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 \
+        "../../fuzz/fuzz_$target" "${limit[@]}" $(max_len "$target") -timeout=10 -rss_limit_mb=2048 \
         -malloc_limit_mb=512 -print_final_stats=1 "../../corpus/$target" >log.txt 2>&1); then
     failed+=("$target")
     echo "fuzz: $target FAILED: $(ls "$build/findings/$target" | grep -v '^log.txt$' | head -1) (log: $build/findings/$target/log.txt)" >&2
     grep -m1 -E "ERROR: |runtime error|terminate called|SUMMARY" "$build/findings/$target/log.txt" >&2 || true
   else
-    grep -E "^stat::number_of_executed_units" "$build/findings/$target/log.txt" | sed "s/^/fuzz: $target /" >&2 || true
+    summary "$target" >&2
   fi
 done
 if [ ${#failed[@]} -gt 0 ]; then
