@@ -74,7 +74,7 @@ summary() {
   local log="$build/findings/$1/log.txt"
   local runs done
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
-  done=$(grep -E '^#[0-9]+[[:space:]]+DONE' "$log" | tail -1)
+  done=$(grep -E '^#[0-9]+[[:space:]]+DONE' "$log" | tail -1 || true)
   echo "fuzz: $1: $runs executions, coverage $(sed -n 's/.*cov: \([0-9]*\) ft: \([0-9]*\) corp: \([0-9]*\).*/\1 edges (\2 features), corpus \3 inputs/p' <<<"$done")"
 }
 
