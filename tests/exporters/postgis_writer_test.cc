@@ -13,6 +13,7 @@
 
 #include "aerial_lift/core/error.h"
 #include "building_test_inventory.h"
+#include "export_test_points.h"
 #include "postgres_server.h"
 
 namespace aerial_lift {
@@ -120,27 +121,16 @@ TEST_F(PostgisWriter, DatabaseWithoutPostgisAndBadTableNamesAreClearErrors) {
   EXPECT_EQ(server_->query("SELECT count(*) FROM pg_tables WHERE tablename = 'aerial_lift_buildings'", "plain"), "0\n");
 }
 
-// The message of the Error `write` throws ("" when none): one line.
-template <typename Write>
-std::string errorOf(Write write) {
-  try {
-    write();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST_F(PostgisWriter, AnUnknownRoleAndAnUnreachableServerAreOneLineErrors) {
   const Georeference georeference = testing::shenzhenGeoreference();
   const BuildingInventory inventory = testing::testInventory(georeference);
   const BuildingExportContext context{inventory, georeference, utmCrs(49, true), "run", {}, ""};
-  const std::string role = errorOf([&] { writePostgis(server_->dsn() + " user=nobody", context); });
+  const std::string role = testing::errorOf([&] { writePostgis(server_->dsn() + " user=nobody", context); });
   EXPECT_NE(role.find("cannot connect: "), std::string::npos) << role;
   EXPECT_NE(role.find("role \"nobody\" does not exist"), std::string::npos) << role;
   EXPECT_EQ(role.find('\n'), std::string::npos) << role;
   // Nothing listens on port 1.
-  const std::string refused = errorOf([&] { writePostgis("host=127.0.0.1 port=1 dbname=gis", context); });
+  const std::string refused = testing::errorOf([&] { writePostgis("host=127.0.0.1 port=1 dbname=gis", context); });
   EXPECT_EQ(refused.rfind("PostgreSQL host=127.0.0.1 port=1 dbname=gis: cannot connect: ", 0), 0u) << refused;
   EXPECT_EQ(refused.find('\n'), std::string::npos) << refused;
 }
@@ -162,7 +152,7 @@ TEST_F(PostgisWriter, AConnectionCutMidFeedLeavesTheTableAsItWas) {
   inventory.buildings.pop_back();
   const BuildingExportContext second{inventory, georeference, utmCrs(49, true), "run-c", {}, "second feed"};
   std::string error;
-  std::thread feed([&] { error = errorOf([&] { writePostgis(server_->dsn(), second, "cut_feed"); }); });
+  std::thread feed([&] { error = testing::errorOf([&] { writePostgis(server_->dsn(), second, "cut_feed"); }); });
   std::string cut;
   for (int attempt = 0; attempt < 200 && cut != "t\n"; ++attempt) {
     cut = server_->query("SELECT coalesce(bool_or(pg_terminate_backend(pid)), false) FROM pg_stat_activity "
