@@ -17,6 +17,15 @@
 namespace aerial_lift {
 namespace {
 
+// GDAL's SQLite messages quote the whole statement ("sqlite3_exec(CREATE TABLE ...) failed:
+// database or disk is full", kilobytes of SQL): the reason is kept, the statement left out.
+std::string withoutStatement(const std::string& gdal_message) {
+  const std::string failed = ") failed: ";
+  const std::size_t at = gdal_message.rfind(failed);
+  if (gdal_message.rfind("sqlite3_", 0) != 0 || at == std::string::npos) return gdal_message;
+  return "SQLite: " + gdal_message.substr(at + failed.size());
+}
+
 struct DatasetCloser {
   void operator()(GDALDataset* dataset) const { GDALClose(dataset); }
 };
@@ -101,7 +110,7 @@ class GeoPackageBuilder {
   }
 
   [[noreturn]] void fail(const std::string& problem) const {
-    const std::string gdal = CPLGetLastErrorMsg();
+    const std::string gdal = withoutStatement(CPLGetLastErrorMsg());
     throw fileError(destination_, problem + (gdal.empty() ? std::string() : ": " + gdal));
   }
 

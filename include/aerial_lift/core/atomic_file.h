@@ -1,7 +1,9 @@
 #pragma once
 // Outputs are never left half-written: everything is written under a temporary name next to its
 // destination and renamed into place only once it is complete. An uncommitted temporary (an error
-// was thrown on the way) is removed by the destructor.
+// was thrown on the way) is removed by the destructor. A process killed on the way (kill -9, power
+// cut) cannot remove its own: the next write into the same folder removes the temporaries there
+// whose writer, on this machine, no longer runs.
 
 #include <filesystem>
 #include <fstream>
@@ -30,7 +32,7 @@ class AtomicFile {
 };
 
 // A temporary path beside `destination` that keeps its extension (libraries such as OpenCV and
-// GDAL choose the format from it): "dir/.name.tmp-<pid>-<n>.ext".
+// GDAL choose the format from it): "dir/.name.tmp-<host>-<pid>-<n>.ext".
 std::filesystem::path temporarySibling(const std::filesystem::path& destination);
 
 // For libraries that write by file name: `write` receives the temporary path; when it returns
