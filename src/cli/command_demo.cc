@@ -40,6 +40,7 @@ struct DemoOptions {
   std::string dsn;  // optional PostGIS export
   int iterations = 0;  // 0: each training stage's default
   double time_budget = 900;  // seconds per training stage: the radiance field stops there
+  int checkpoint_every = TrainOptions().checkpoint_interval;
 };
 
 std::string cell(const nlohmann::json& root, const std::vector<std::string>& path, const char* unit = "") {
@@ -95,6 +96,7 @@ void runDemo(const DemoOptions& o) {
   TrainOptions train;
   train.iterations = o.iterations;
   train.time_budget_seconds = o.time_budget;
+  train.checkpoint_interval = o.checkpoint_every;
   train.semantic_labels = "fused";
   train.instance_labels = "groups";
   clock.run("train geometry", run.stageDone("geometry"), [&] { trainGeometry(scene, run, train); });
@@ -148,6 +150,8 @@ void setupDemo(CLI::App& app, const GlobalOptions&) {
   command->add_option("--dsn", o->dsn, "Also export to PostGIS (libpq connection string)");
   command->add_option("--iters", o->iterations, "Iterations of every training stage (default: each stage's own)");
   command->add_option("--time-budget", o->time_budget, "Seconds each training stage may take at most (0: no limit)");
+  command->add_option("--checkpoint-every", o->checkpoint_every, "Iterations between training checkpoints (a killed demo resumes from the last)")
+      ->check(CLI::PositiveNumber);
   command->callback([o] { runDemo(*o); });
 }
 

@@ -52,6 +52,7 @@ struct ProcessOptions {
   std::uint64_t seed = 1;
   int iterations = 0;
   double time_budget = 900;
+  int checkpoint_every = TrainOptions().checkpoint_interval;
   BlockPlanOptions plan;
   bool plan_given = false;  // --block-size or --max-photos
   int block = -1;           // --block K
@@ -88,6 +89,7 @@ FieldStageOptions fieldStageOptions(const Scene& scene, const ProcessOptions& o)
   FieldStageOptions stages;
   stages.train.iterations = o.iterations;
   stages.train.time_budget_seconds = o.time_budget;
+  stages.train.checkpoint_interval = o.checkpoint_every;
   stages.segmenter = o.segmenter;
   stages.semantic = scene.inventory().semantic_labels > 0;
   stages.instances = stages.semantic && samFiles(scene) > 0;
@@ -336,6 +338,8 @@ void setupProcess(CLI::App& app, const GlobalOptions& globals) {
   command->add_option("--sam", o->sam, "SAM command with {in} and {out}: <stem>.png 16-bit ids or <stem>.json COCO-RLE masks");
   command->add_option("--time-budget", o->time_budget, "Seconds each training stage may take at most (0: no limit)");
   command->add_option("--iters", o->iterations, "Iterations of every training stage (default: each stage's own)");
+  command->add_option("--checkpoint-every", o->checkpoint_every, "Iterations between training checkpoints (a killed run resumes from the last)")
+      ->check(CLI::PositiveNumber);
   command->add_option("--crs", o->crs, "Output CRS (EPSG:n, utm or enu; default: geo.json's crs, else utm)");
   command->add_option("--footprints", o->footprints, "Official footprints (GPKG, GeoJSON, Shapefile, PG:...): one building each");
   command->add_option("--footprint-id", o->footprint_id, "Field of --footprints carried into every building export");
