@@ -1,7 +1,7 @@
 aerial_lift_test(exporters_tests
   SOURCES las_writer_test.cc
-          export_test_points.cc draco_checks.cc ply_point_writer_test.cc draco_point_writer_test.cc
-          point_export_test.cc open_mesh_reading.cc mesh_writers_test.cc
+          export_test_points.cc ply_point_writer_test.cc draco_point_writer_test.cc
+          point_export_test.cc mesh_writers_test.cc
           building_test_inventory.cc postgres_server.cc cityjson_writer_test.cc
           geojson_writer_test.cc gpkg_writer_test.cc postgis_writer_test.cc csv_writer_test.cc
           report_writer_test.cc building_export_errors_test.cc

@@ -1,6 +1,8 @@
-add_library(aerial_lift_testing STATIC external_tools.cc las_js_check.cc las_tiles.cc scene_builder.cc test_support.cc validator_tools.cc)
+add_library(aerial_lift_testing STATIC draco_checks.cc external_tools.cc las_js_check.cc las_tiles.cc open_mesh_reading.cc
+            scene_builder.cc test_support.cc validator_tools.cc whole_files.cc)
 target_include_directories(aerial_lift_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aerial_lift_testing PUBLIC aerial_lift_core aerial_lift_scene aerial_lift_pointcloud GTest::gtest)
+target_link_libraries(aerial_lift_testing PUBLIC aerial_lift_core aerial_lift_scene aerial_lift_pointcloud aerial_lift_field
+                      OpenMeshCore GDAL::GDAL GTest::gtest)
 aerial_lift_target_defaults(aerial_lift_testing)
 # Where keepArtefact puts what a person should look at (screenshots).
 target_compile_definitions(aerial_lift_testing PRIVATE AERIAL_LIFT_TEST_ARTEFACTS="${PROJECT_BINARY_DIR}/test-artefacts")
