@@ -18,6 +18,11 @@ if(AERIAL_LIFT_FUZZ)
 endif()
 
 if(AERIAL_LIFT_SANITIZE)
-  add_compile_options(-fsanitize=${AERIAL_LIFT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=${AERIAL_LIFT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=${AERIAL_LIFT_SANITIZE})
+  if(AERIAL_LIFT_SANITIZE MATCHES "undefined")
+    # The vptr check alone may recover, so that scripts/ubsan.supp can silence the downcasts inside
+    # CGAL's arrangements (UBSAN_OPTIONS=halt_on_error=1 still stops at every other report).
+    add_compile_options(-fsanitize-recover=vptr)
+  endif()
 endif()

@@ -6,23 +6,30 @@
 # crash, a sanitizer report, an input that takes over 10 s or an allocation over 512 MB fails the
 # run; the input is kept under build-fuzz/findings/TARGET/ and its name printed, and each target's
 # executions and coverage are printed.
-# Usage: scripts/fuzz.sh [SECONDS | --runs N] [TARGET...]   (targets: the reader names of
+# Usage: scripts/fuzz.sh [SECONDS] [--runs N] [TARGET...]   (targets: the reader names of
 # fuzz/fuzzed_readers.cc). --runs N: N inputs per target from a fixed random seed, the same inputs
-# on every machine with the same corpus (the test command's short run).
+# on every machine with the same corpus (the test command's short run). Both: whichever comes
+# first (`scripts/fuzz.sh 600 --runs 1000000`: 10 minutes or a million inputs per target).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-limit=(-max_total_time=60)
-what="60 s"
-if [ "${1:-}" = "--runs" ]; then
-  limit=(-runs="$2" -seed=1)
-  what="$2 inputs"
-  shift 2
-elif [ $# -gt 0 ]; then
-  limit=(-max_total_time="$1")
+limit=()
+what=""
+if [[ "${1:-}" =~ ^[0-9]+$ ]]; then
+  limit+=(-max_total_time="$1")
   what="$1 s"
   shift
 fi
+if [ "${1:-}" = "--runs" ]; then
+  limit+=(-runs="$2" -seed=1)
+  what="${what:+$what or }$2 inputs"
+  shift 2
+fi
+if [ ${#limit[@]} -eq 0 ]; then
+  limit=(-max_total_time=60)
+  what="60 s"
+fi
 build=build-fuzz
+ubsan_suppressions="$PWD/scripts/ubsan.supp"
 
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DAERIAL_LIFT_FUZZ=ON -DAERIAL_LIFT_BUILD_TESTS=OFF >/dev/null
@@ -83,7 +90,7 @@ for target in "${targets[@]}"; do
   mkdir -p "$build/corpus/$target" "$build/findings/$target"
   echo "fuzz: $target, $what" >&2
   if ! (cd "$build/findings/$target" && \
-        ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 UBSAN_OPTIONS=print_stacktrace=1 \
+        ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$ubsan_suppressions" \
         "../../fuzz/fuzz_$target" "${limit[@]}" $(max_len "$target") -timeout=10 -rss_limit_mb=2048 \
         -malloc_limit_mb=512 -print_final_stats=1 "../../corpus/$target" >log.txt 2>&1); then
     failed+=("$target")
