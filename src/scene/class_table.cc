@@ -36,10 +36,8 @@ ClassTable ClassTable::fromJson(const nlohmann::json& json, const std::string& s
     if (!entry.is_object() || !entry.contains("id") || !entry["id"].is_number_integer() ||
         !entry.contains("name") || !entry["name"].is_string())
       throw fail("every class needs an integer \"id\" and a string \"name\"");
-    const int id = entry["id"].get<int>();
-    if (id < 0 || id >= static_cast<int>(entries.size()) || id > 255)
-      throw fail("class ids must be 0.." + std::to_string(entries.size() - 1) + ", got " +
-                 std::to_string(id));
+    const std::int64_t largest_id = std::min<std::int64_t>(static_cast<std::int64_t>(entries.size()) - 1, 255);
+    const int id = static_cast<int>(integerIn(entry["id"], 0, largest_id, source, "class id"));
     if (seen[id]) throw fail("class id " + std::to_string(id) + " appears twice");
     seen[id] = true;
     ClassInfo info;

@@ -159,10 +159,8 @@ SamMaskSet readSamMaskJson(const std::filesystem::path& path) {
     if (!segmentation.is_object() || !segmentation.contains("size") || !segmentation.contains("counts") ||
         !segmentation["size"].is_array() || segmentation["size"].size() != 2)
       throw fileError(path, label + ": segmentation must be COCO RLE {\"size\": [h, w], \"counts\": ...}");
-    const int height = segmentation["size"][0].get<int>();
-    const int width = segmentation["size"][1].get<int>();
-    if (height <= 0 || width <= 0 || height > 100000 || width > 100000)
-      throw fileError(path, label + " has size " + std::to_string(height) + "x" + std::to_string(width));
+    const int height = static_cast<int>(integerIn(segmentation["size"][0], 1, 100000, path, label + ": its height"));
+    const int width = static_cast<int>(integerIn(segmentation["size"][1], 1, 100000, path, label + ": its width"));
     if (set.size.area() == 0) set.size = cv::Size(width, height);
     if (set.size != cv::Size(width, height))
       throw fileError(path, label + " has a different size from the first mask");

@@ -6,6 +6,12 @@
 #include "aerial_lift/core/json_file.h"
 
 namespace aerial_lift {
+namespace {
+
+// The longest image side cameras.json may give, in pixels (an aerial camera's is up to ~15 000).
+constexpr std::int64_t kLargestImageSide = 1000000;
+
+}  // namespace
 
 void writeSegmenterCameras(const std::filesystem::path& path, const std::vector<SegmenterCamera>& cameras) {
   nlohmann::json images = nlohmann::json::array();
@@ -34,8 +40,8 @@ std::vector<SegmenterCamera> readSegmenterCameras(const std::filesystem::path& p
     for (const auto& entry : json["images"]) {
       SegmenterCamera c;
       c.name = entry.at("name").get<std::string>();
-      c.width = entry.at("width").get<int>();
-      c.height = entry.at("height").get<int>();
+      c.width = static_cast<int>(integerIn(entry.at("width"), 1, kLargestImageSide, path, "image \"" + c.name + "\": width"));
+      c.height = static_cast<int>(integerIn(entry.at("height"), 1, kLargestImageSide, path, "image \"" + c.name + "\": height"));
       c.fx = entry.at("fx").get<double>();
       c.fy = entry.at("fy").get<double>();
       c.cx = entry.at("cx").get<double>();
@@ -43,8 +49,7 @@ std::vector<SegmenterCamera> readSegmenterCameras(const std::filesystem::path& p
       for (int r = 0; r < 3; ++r)
         for (int k = 0; k < 3; ++k) c.rotation(r, k) = entry.at("R").at(r).at(k).get<double>();
       for (int k = 0; k < 3; ++k) c.translation[k] = entry.at("t").at(k).get<double>();
-      if (c.width <= 0 || c.height <= 0 || c.fx <= 0 || c.fy <= 0)
-        throw fileError(path, "image \"" + c.name + "\" has an invalid size or focal length");
+      if (!(c.fx > 0) || !(c.fy > 0)) throw fileError(path, "image \"" + c.name + "\" has an invalid focal length");
       cameras.push_back(c);
     }
   } catch (const nlohmann::json::exception& e) {

@@ -2,8 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/json_file.h"
+#include "aerial_lift/scene/class_table.h"
+#include "aerial_lift/scene/sam_masks.h"
+#include "aerial_lift/scene/segmenter_protocol.h"
 #include "scene_builder.h"
 #include "test_support.h"
 
@@ -67,6 +72,28 @@ TEST(Scene, SplitJsonOverridesTheDefault) {
   EXPECT_FALSE(scene.views()[0].test);
   writeJsonFile(dir / "split.json", {{"train", {"img_9.png"}}, {"test", nlohmann::json::array()}});
   EXPECT_THROW(Scene::open(dir.path()), Error);
+}
+
+// Integers of outside files that fuzzing found taken on trust (fuzz/regressions): a float beyond
+// int's range as an image's width in the segmenter's cameras.json or a SAM mask's height, and a class
+// id that a conversion to int would wrap to 0.
+TEST(OutsideFiles, IntegersBeyondTheirRangeAreOneLineErrors) {
+  const std::filesystem::path regressions = "fuzz/regressions";
+  const auto error = [](const std::function<void()>& read) {
+    try {
+      read();
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const auto cameras = regressions / "segmenter_cameras" / "width_a_float_beyond_int.json";
+  EXPECT_EQ(error([&] { readSegmenterCameras(cameras); }),
+            cameras.string() + ": image \"a.png\": width must be an integer from 1 to 1000000");
+  const auto masks = regressions / "sam_json" / "height_a_float_beyond_int.json";
+  EXPECT_EQ(error([&] { readSamMaskJson(masks); }), masks.string() + ": mask 0: its height must be an integer from 1 to 100000");
+  const auto classes = regressions / "classes_json" / "id_that_wraps_to_zero.json";
+  EXPECT_EQ(error([&] { ClassTable::fromJsonFile(classes); }), classes.string() + ": class id must be an integer from 0 to 1");
 }
 
 }  // namespace
