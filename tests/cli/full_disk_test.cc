@@ -67,8 +67,7 @@ TEST(FullDisk, EveryExportAndAnAnalysisFailInOneLineAndLeaveNothing) {
   const fs::path run = dir / "run";
   const auto analysed = runAerialLift({"--quiet", "analyse", "--points", (kDelft / "ahn3_delft_east.las").string(), "--crs",
                                        "EPSG:7415", "--footprints", (kDelft / "bgt_pand_east.gpkg").string(), "--footprint-id",
-                                       "identificatiebagpnd", "--out",
-                                       run.string()});
+                                       "identificatiebagpnd", "--out", run.string()});
   ASSERT_EQ(analysed.exit_code, 0) << analysed.err;
 
   const fs::path disk = dir / "disk";
