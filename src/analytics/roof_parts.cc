@@ -48,9 +48,11 @@ std::vector<RoofPart> roofParts(const RoofRaster& raster, const RoofPartOptions&
       part.roof_z_50p = *middle;
       parts.push_back(part);
     }
-  parts.erase(std::remove_if(parts.begin(), parts.end(), [&](const RoofPart& p) { return p.area_m2 < options.min_area_m2; }),
-              parts.end());
   std::sort(parts.begin(), parts.end(), [](const RoofPart& a, const RoofPart& b) { return a.area_m2 > b.area_m2; });
+  // The largest region is a part however small the roof (a row-house plot of 15 m²).
+  if (!parts.empty())
+    parts.erase(std::remove_if(parts.begin() + 1, parts.end(), [&](const RoofPart& p) { return p.area_m2 < options.min_area_m2; }),
+                parts.end());
   return parts;
 }
 

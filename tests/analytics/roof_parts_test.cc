@@ -1,6 +1,6 @@
 // Roof parts: the regions of a roof at clearly different heights — two touching houses of
-// different heights in one id have two, a gable roof (its slopes continuous) one, and a region
-// smaller than a part (a chimney) none.
+// different heights in one id have two, a gable roof (its slopes continuous) one, a region
+// smaller than a part (a chimney) none, and a roof smaller than a part (a row-house plot) one.
 #include "aerial_lift/analytics/roof_parts.h"
 
 #include <gtest/gtest.h>
@@ -23,11 +23,13 @@ TEST(RoofParts, TouchingHousesOfDifferentHeightsAreTwoPartsAGableRoofOne) {
   scene.addBuilding(3, testing::rectangle(0, 30, 20, 42), 0.0, [](const Eigen::Vector2d& p) {
     return p.x() > 9.0 && p.x() < 10.5 && p.y() > 35.0 && p.y() < 36.5 ? 13.0 : 10.0;
   });
+  // Id 4: a 4 m x 4 m shed, its whole roof below the smallest area of a part.
+  scene.addBuilding(4, testing::rectangle(50, 30, 54, 34), 0.0, testing::flatRoof(4.0));
   scene.addGround({-10, -10}, {80, 50}, 0.0);
   Progress::setQuiet(true);
   const BuildingInventory inventory =
       analyseBuildings(scene.points(), ClassTable::defaults(), Georeference::atOrigin(22.5431, 113.9366, 0.0));
-  ASSERT_EQ(inventory.buildings.size(), 3u);
+  ASSERT_EQ(inventory.buildings.size(), 4u);
 
   const std::vector<RoofPart>& row = inventory.buildings[0].roof_parts;
   ASSERT_EQ(row.size(), 2u);
@@ -42,6 +44,9 @@ TEST(RoofParts, TouchingHousesOfDifferentHeightsAreTwoPartsAGableRoofOne) {
   ASSERT_EQ(inventory.buildings[1].roof_parts.size(), 1u);
   EXPECT_NEAR(inventory.buildings[1].roof_parts[0].area_m2, 240.0, 15.0);
   ASSERT_EQ(inventory.buildings[2].roof_parts.size(), 1u);
+  ASSERT_EQ(inventory.buildings[3].roof_parts.size(), 1u);
+  EXPECT_NEAR(inventory.buildings[3].roof_parts[0].area_m2, 16.0, 4.0);
+  EXPECT_NEAR(inventory.buildings[3].roof_parts[0].roof_z_50p, 4.0, 0.2);
 
   // A step below the threshold joins the two houses into one part.
   BuildingAnalysisOptions lenient;

@@ -17,7 +17,8 @@ struct RoofPartOptions {
   double min_area_m2 = 20.0;  // smaller regions (chimneys, dormers, raster noise) are no part
 };
 
-// The parts of `raster` (8-connected cells), largest first; empty for a raster without cells.
+// The parts of `raster` (8-connected cells), largest first: the largest region always (a small
+// roof is one part), the others from min_area_m2 on; empty for a raster without cells.
 std::vector<RoofPart> roofParts(const RoofRaster& raster, const RoofPartOptions& options = {});
 
 }  // namespace aerial_lift
