@@ -31,16 +31,13 @@ const std::string& hostName() {
   return name;
 }
 
-// True for a temporary of temporarySibling's form written on this machine by a process that no
-// longer runs (killed before it could rename or remove it). A live process, or one whose id is in
-// use again, keeps its temporaries.
+// True for a temporary written on this machine by a process that no longer runs (killed before
+// it could rename or remove it). A live process, or one whose id is in use again, keeps its
+// temporaries.
 bool isStaleTemporary(const std::string& name) {
-  static const std::regex pattern(R"(^\..*\.tmp-(.+)-([0-9]+)-[0-9]+(\..*)?$)");
-  std::smatch match;
-  if (!std::regex_match(name, match, pattern) || match[1].str() != hostName()) return false;
-  const long pid = std::stol(match[2].str());
-  if (pid <= 0 || pid == getpid()) return false;
-  return kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+  const std::optional<TemporaryWriter> writer = temporaryWriter(name);
+  if (!writer || writer->host != hostName() || writer->pid <= 0 || writer->pid == getpid()) return false;
+  return kill(static_cast<pid_t>(writer->pid), 0) != 0 && errno == ESRCH;
 }
 
 // Removes the stale temporaries (files and folders) of `folder`, once per folder and process.
@@ -84,6 +81,13 @@ void renameInto(const fs::path& from, const fs::path& to) {
 }
 
 }  // namespace
+
+std::optional<TemporaryWriter> temporaryWriter(const std::string& file_name) {
+  static const std::regex pattern(R"(^\..*\.tmp-(.+)-([0-9]{1,18})-[0-9]+(\..*)?$)");
+  std::smatch match;
+  if (!std::regex_match(file_name, match, pattern)) return std::nullopt;
+  return TemporaryWriter{match[1].str(), std::stol(match[2].str())};
+}
 
 fs::path temporarySibling(const fs::path& destination) {
   sweepStaleTemporaries(destination.parent_path().empty() ? fs::path(".") : destination.parent_path());

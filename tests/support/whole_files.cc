@@ -8,8 +8,8 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <regex>
 
+#include "aerial_lift/core/atomic_file.h"
 #include "aerial_lift/field/checkpoint.h"
 #include "aerial_lift/pointcloud/las_reader.h"
 #include "aerial_lift/pointcloud/ply_reader.h"
@@ -123,11 +123,6 @@ const std::map<std::string, Check>& checks() {
   return by_extension;
 }
 
-bool isTemporary(const std::string& name) {
-  static const std::regex pattern(R"(^\..+\.tmp-.+)");
-  return std::regex_match(name, pattern);
-}
-
 }  // namespace
 
 std::vector<std::string> problemsWithOutputs(const fs::path& folder, bool temporaries_allowed) {
@@ -136,7 +131,7 @@ std::vector<std::string> problemsWithOutputs(const fs::path& folder, bool tempor
   for (; it != fs::recursive_directory_iterator(); ++it) {
     const fs::path& path = it->path();
     const std::string name = path.filename().string();
-    if (isTemporary(name)) {
+    if (temporaryWriter(name)) {
       if (!temporaries_allowed) problems.push_back(path.string() + ": a temporary of an interrupted write is left");
       if (it->is_directory()) it.disable_recursion_pending();
       continue;

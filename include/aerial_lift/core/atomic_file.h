@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
+#include <string>
 
 namespace aerial_lift {
 
@@ -34,6 +36,14 @@ class AtomicFile {
 // A temporary path beside `destination` that keeps its extension (libraries such as OpenCV and
 // GDAL choose the format from it): "dir/.name.tmp-<host>-<pid>-<n>.ext".
 std::filesystem::path temporarySibling(const std::filesystem::path& destination);
+
+// Who wrote a temporary of temporarySibling's form: the machine and its process id. Empty for a
+// name of any other form.
+struct TemporaryWriter {
+  std::string host;
+  long pid = 0;
+};
+std::optional<TemporaryWriter> temporaryWriter(const std::string& file_name);
 
 // For libraries that write by file name: `write` receives the temporary path; when it returns
 // normally the file is renamed to `destination`, when it throws the temporary is removed.
