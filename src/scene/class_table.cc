@@ -33,9 +33,8 @@ ClassTable ClassTable::fromJson(const nlohmann::json& json, const std::string& s
   table.classes_.resize(entries.size());
   std::vector<bool> seen(entries.size(), false);
   for (const auto& entry : entries) {
-    if (!entry.is_object() || !entry.contains("id") || !entry["id"].is_number_integer() ||
-        !entry.contains("name") || !entry["name"].is_string())
-      throw fail("every class needs an integer \"id\" and a string \"name\"");
+    if (!entry.is_object() || !entry.contains("id") || !entry.contains("name") || !entry["name"].is_string())
+      throw fail("every class needs an \"id\" and a string \"name\"");
     const std::int64_t largest_id = std::min<std::int64_t>(static_cast<std::int64_t>(entries.size()) - 1, 255);
     const int id = static_cast<int>(integerIn(entry["id"], 0, largest_id, source, "class id"));
     if (seen[id]) throw fail("class id " + std::to_string(id) + " appears twice");
@@ -43,18 +42,13 @@ ClassTable ClassTable::fromJson(const nlohmann::json& json, const std::string& s
     ClassInfo info;
     info.id = id;
     info.name = entry["name"].get<std::string>();
-    const auto is_byte = [](const nlohmann::json& v) {
-      return v.is_number_integer() && v.get<std::int64_t>() >= 0 && v.get<std::int64_t>() <= 255;
-    };
-    if (entry.contains("las_class")) {
-      if (!is_byte(entry["las_class"])) throw fail("las_class of \"" + info.name + "\" must be an integer 0..255");
-      info.las_code = entry["las_class"].get<int>();
-    }
+    if (entry.contains("las_class"))
+      info.las_code = static_cast<int>(integerIn(entry["las_class"], 0, 255, source, "las_class of \"" + info.name + "\""));
     if (entry.contains("color")) {
       const auto& c = entry["color"];
-      if (!c.is_array() || c.size() != 3 || !std::all_of(c.begin(), c.end(), is_byte))
-        throw fail("color of \"" + info.name + "\" must be [r,g,b], each 0..255");
-      for (int k = 0; k < 3; ++k) info.color[k] = static_cast<std::uint8_t>(c[k].get<int>());
+      if (!c.is_array() || c.size() != 3) throw fail("color of \"" + info.name + "\" must be [r,g,b], each 0..255");
+      for (int k = 0; k < 3; ++k)
+        info.color[k] = static_cast<std::uint8_t>(integerIn(c[k], 0, 255, source, "color of \"" + info.name + "\""));
     }
     table.classes_[id] = info;
   }
