@@ -55,6 +55,10 @@ struct ResultDeleter {
 };
 using Result = std::unique_ptr<PGresult, ResultDeleter>;
 
+struct ConnectionDeleter {
+  void operator()(PGconn* connection) const { PQfinish(connection); }
+};
+
 // Parameter values as text; nullopt is SQL NULL.
 using Parameters = std::vector<std::optional<std::string>>;
 
@@ -63,32 +67,33 @@ class Connection {
   Connection(const std::string& dsn, std::string target) : target_(std::move(target)) {
     const char* const keywords[] = {"connect_timeout", "application_name", "dbname", nullptr};
     const char* const values[] = {"10", "aerial_lift", dsn.c_str(), nullptr};
-    connection_ = PQconnectdbParams(keywords, values, 1);
+    // libpq answers a failed connection with a connection object too, which must be finished:
+    // held from here on, so that the throws below release it.
+    connection_.reset(PQconnectdbParams(keywords, values, 1));
     if (!connection_) fail("cannot connect: out of memory");
-    if (PQstatus(connection_) != CONNECTION_OK)
-      fail("cannot connect: " + oneLine(PQerrorMessage(connection_)));
-    PQsetNoticeProcessor(connection_, [](void*, const char*) {}, nullptr);
+    if (PQstatus(connection_.get()) != CONNECTION_OK)
+      fail("cannot connect: " + oneLine(PQerrorMessage(connection_.get())));
+    PQsetNoticeProcessor(connection_.get(), [](void*, const char*) {}, nullptr);
   }
-  ~Connection() { PQfinish(connection_); }
   Connection(const Connection&) = delete;
   Connection& operator=(const Connection&) = delete;
 
   Result execute(const std::string& sql, const Parameters& parameters = {}) {
     std::vector<const char*> values;
     for (const auto& parameter : parameters) values.push_back(parameter ? parameter->c_str() : nullptr);
-    return check(PQexecParams(connection_, sql.c_str(), static_cast<int>(values.size()), nullptr,
+    return check(PQexecParams(connection_.get(), sql.c_str(), static_cast<int>(values.size()), nullptr,
                               values.data(), nullptr, nullptr, 0),
                  sql);
   }
 
   void prepare(const std::string& name, const std::string& sql) {
-    check(PQprepare(connection_, name.c_str(), sql.c_str(), 0, nullptr), sql);
+    check(PQprepare(connection_.get(), name.c_str(), sql.c_str(), 0, nullptr), sql);
   }
 
   void executePrepared(const std::string& name, const Parameters& parameters) {
     std::vector<const char*> values;
     for (const auto& parameter : parameters) values.push_back(parameter ? parameter->c_str() : nullptr);
-    check(PQexecPrepared(connection_, name.c_str(), static_cast<int>(values.size()), values.data(),
+    check(PQexecPrepared(connection_.get(), name.c_str(), static_cast<int>(values.size()), values.data(),
                          nullptr, nullptr, 0),
           name);
   }
@@ -102,12 +107,12 @@ class Connection {
     if (status == PGRES_COMMAND_OK || status == PGRES_TUPLES_OK) return result;
     const char* primary = result ? PQresultErrorField(result.get(), PG_DIAG_MESSAGE_PRIMARY) : nullptr;
     const char* detail = result ? PQresultErrorField(result.get(), PG_DIAG_MESSAGE_DETAIL) : nullptr;
-    std::string message = primary ? primary : PQerrorMessage(connection_);
+    std::string message = primary ? primary : PQerrorMessage(connection_.get());
     if (detail) message += " (" + std::string(detail) + ")";
     fail(oneLine(message) + " (in: " + oneLine(what.substr(0, 48)) + (what.size() > 48 ? "...)" : ")"));
   }
 
-  PGconn* connection_ = nullptr;
+  std::unique_ptr<PGconn, ConnectionDeleter> connection_;
   std::string target_;
 };
 
