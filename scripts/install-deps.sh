@@ -2,8 +2,8 @@
 # Installs everything aerial_lift needs on a fresh Debian 12 machine: the build toolchain (and clang
 # with libFuzzer for the fuzz targets), the libraries (all Debian packages), COLMAP (structure from
 # motion for `reconstruct`), the tools the test suite checks our files with (Draco, GDAL, PROJ,
-# exiftool, PostGIS, Chromium) and the npm packages of tests/js. Run as root; as another user it
-# calls sudo.
+# exiftool, PostGIS, Chromium), three.js for the web viewer (npm, exporters/viewer) and the npm
+# packages of tests/js. Run as root; as another user it calls sudo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,6 +17,7 @@ $SUDO apt-get install -y --no-install-recommends \
   libpcl-dev libcgal-dev libgeographiclib-dev libopenmesh-dev libdraco-dev libeigen3-dev \
   libopencv-dev libtbb-dev libgdal-dev nlohmann-json3-dev libcli11-dev libembree-dev \
   libnanoflann-dev libgtest-dev libgmock-dev libpq-dev libexiv2-dev libopenmpi-dev openmpi-bin \
+  libtinygltf-dev libcpp-httplib-dev \
   colmap draco gdal-bin python3-gdal proj-bin libimage-exiftool-perl postgresql-15-postgis-3 chromium \
   fonts-dejavu-core
 # Node.js for the independent JavaScript readers (the machine's own Node.js if it has one).
@@ -24,6 +25,6 @@ if ! command -v npm >/dev/null 2>&1; then
   $SUDO apt-get install -y --no-install-recommends nodejs npm
 fi
 
-if [ -f tests/js/package-lock.json ]; then
-  npm ci --prefix tests/js --no-audit --no-fund
-fi
+# three.js for the web viewer (built into the executable) and the tests' JavaScript readers.
+npm ci --prefix exporters/viewer --no-audit --no-fund
+npm ci --prefix tests/js --no-audit --no-fund

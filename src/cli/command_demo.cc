@@ -126,7 +126,8 @@ void runDemo(const DemoOptions& o) {
       {"draco", exports / "points.drc"},       {"meshes", exports / "meshes"},
       {"cityjson", exports / "buildings.city.json"}, {"geojson", exports / "buildings.geojson"},
       {"gpkg", exports / "buildings.gpkg"},    {"csv", exports / "buildings.csv"},
-      {"report", exports / "report.html"}};
+      {"report", exports / "report.html"},    {"gltf", exports / "buildings.glb"},
+      {"3dtiles", exports / "tiles3d"},       {"viewer", exports / "viewer"}};
   fs::create_directories(exports);
   std::vector<std::string> written;
   clock.run("export", false, [&] {
@@ -139,6 +140,7 @@ void runDemo(const DemoOptions& o) {
   clock.print();
   std::printf("\nfiles\n  scene  %s\n  run    %s\n", fs::absolute(scene_path).c_str(), fs::absolute(run_path).c_str());
   for (const std::string& line : written) std::printf("  %s\n", line.c_str());
+  std::printf("\nsee it: aerial_lift view %s  (then open the address it prints)\n", fs::absolute(run_path).c_str());
 }
 
 void setupDemo(CLI::App& app, const GlobalOptions&) {

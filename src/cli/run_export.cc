@@ -8,23 +8,27 @@
 #include "aerial_lift/exporters/cityjson_writer.h"
 #include "aerial_lift/exporters/csv_writer.h"
 #include "aerial_lift/exporters/geojson_writer.h"
+#include "aerial_lift/exporters/gltf_writer.h"
 #include "aerial_lift/exporters/gpkg_writer.h"
 #include "aerial_lift/exporters/mesh_writers.h"
 #include "aerial_lift/exporters/point_export.h"
 #include "aerial_lift/exporters/point_writer_registry.h"
 #include "aerial_lift/exporters/postgis_writer.h"
 #include "aerial_lift/exporters/report_writer.h"
+#include "aerial_lift/exporters/tiles3d_writer.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/lift/labelled_points.h"
 #include "aerial_lift/lift/run_frame.h"
 #include "aerial_lift/pointcloud/ply_reader.h"
 #include "run_inventory.h"
+#include "run_viewer.h"
 
 namespace aerial_lift::cli {
 namespace fs = std::filesystem;
 namespace {
 
-const std::vector<std::string> kBuildingFormats = {"meshes", "cityjson", "geojson", "gpkg", "postgis", "csv", "report"};
+const std::vector<std::string> kBuildingFormats = {"meshes", "cityjson", "geojson", "gpkg", "postgis",
+                                                   "csv",    "report",   "gltf",    "3dtiles"};
 
 std::string lowercase(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -59,6 +63,12 @@ std::string exportBuildingsOfRun(Run& run, const RunFrame& frame, const std::str
   if (format == "gpkg") writeGeoPackage(out, context);
   if (format == "csv") writeCsv(out, context);
   if (format == "report") writeReport(out, context);
+  if (format == "gltf") writeGltf(out, context, request.building);
+  if (format == "3dtiles") {
+    const TilesetSummary tileset = writeTileset(out, context);
+    return std::to_string(tileset.buildings) + " buildings in " + std::to_string(tileset.tiles) + " tiles (" +
+           std::to_string(tileset.depth) + " levels) to " + out.string();
+  }
   if (format == "postgis") {
     writePostgis(request.out, context, request.table);
     return std::to_string(inventory.buildings.size()) + " buildings to PostGIS table " + request.table;
@@ -71,6 +81,7 @@ std::string exportBuildingsOfRun(Run& run, const RunFrame& frame, const std::str
 std::vector<std::string> exportFormats() {
   std::vector<std::string> formats = pointWriterFormats();
   formats.insert(formats.end(), kBuildingFormats.begin(), kBuildingFormats.end());
+  formats.push_back("viewer");
   return formats;
 }
 
@@ -83,8 +94,14 @@ std::string exportRun(Run& run, const RunFrame& frame, const ExportRequest& requ
   const auto points = pointWriterFormats();
   if (std::find(points.begin(), points.end(), format) != points.end())
     return exportPointsOfRun(run, frame, format, request.out, crs);
+  if (request.building && format != "gltf") throw Error("--building applies to --format gltf only");
   if (std::find(kBuildingFormats.begin(), kBuildingFormats.end(), format) != kBuildingFormats.end())
     return exportBuildingsOfRun(run, frame, format, request, crs);
+  if (format == "viewer") {
+    const ViewerSummary viewer = writeRunViewer(run, frame, request.out, crs);
+    return std::to_string(viewer.points) + " points in " + std::to_string(viewer.tiles) + " tiles and " +
+           std::to_string(viewer.buildings) + " buildings to the viewer in " + request.out;
+  }
   std::string known;
   for (const std::string& f : exportFormats()) known += (known.empty() ? "" : ", ") + f;
   throw Error("unknown export format '" + request.format + "' (supported: " + known + ")");

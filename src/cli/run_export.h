@@ -1,7 +1,10 @@
 #pragma once
 // One export of a run (DESIGN.md §5), shared by the export and demo commands: the labelled points
-// (las, ply, draco), the building meshes, or the building inventory's GIS feeds.
+// (las, ply, draco), the building meshes, the building inventory's GIS feeds, glTF and 3D Tiles, or the
+// web viewer.
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +20,7 @@ struct ExportRequest {
   std::string out;     // file or folder (meshes); for postgis the connection string (libpq DSN)
   std::string crs;     // "", "utm", "enu", "EPSG:n" or "EPSG:h+v" (Georeference::resolveCrs)
   std::string table = "aerial_lift_buildings";  // postgis
+  std::optional<std::uint32_t> building = std::nullopt;  // gltf: this building only
 };
 
 std::vector<std::string> exportFormats();

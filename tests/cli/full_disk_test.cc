@@ -78,7 +78,8 @@ TEST(FullDisk, EveryExportAndAnAnalysisFailInOneLineAndLeaveNothing) {
   const std::vector<std::pair<std::string, std::string>> exports = {
       {"las", "points.las"},         {"ply", "points.ply"},          {"draco", "points.drc"},
       {"meshes", "meshes"},          {"cityjson", "buildings.city.json"}, {"geojson", "buildings.geojson"},
-      {"gpkg", "buildings.gpkg"},    {"csv", "buildings.csv"},       {"report", "report.html"}};
+      {"gpkg", "buildings.gpkg"},    {"csv", "buildings.csv"},       {"report", "report.html"},
+      {"gltf", "buildings.glb"},     {"3dtiles", "tiles3d"},         {"viewer", "viewer"}};
   for (const auto& [format, name] : exports) {
     const auto full = runAerialLift({"--quiet", "export", run.string(), "--format", format, "--out", (disk / name).string()});
     EXPECT_NE(full.exit_code, 0) << format << " wrote onto a full disk";

@@ -1,3 +1,3 @@
 aerial_lift_test(lift_tests
-  SOURCES building_point_subset_test.cc
-  DEPENDS aerial_lift_lift aerial_lift_analytics aerial_lift_pointcloud)
+  SOURCES building_point_subset_test.cc raw_point_labels_test.cc
+  DEPENDS aerial_lift_lift aerial_lift_analytics aerial_lift_pointcloud aerial_lift_scene)

@@ -3,6 +3,7 @@
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
 
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -10,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "aerial_lift/core/atomic_file.h"
+#include "aerial_lift/core/json_file.h"
 #include "aerial_lift/field/checkpoint.h"
 #include "aerial_lift/pointcloud/las_reader.h"
 #include "aerial_lift/pointcloud/ply_reader.h"
@@ -107,6 +109,54 @@ std::string wholeCheckpoint(const fs::path& file) {
   return "";
 }
 
+// A binary glTF: its header's length is the file's, the JSON chunk parses and the binary chunk
+// holds the buffer the JSON announces.
+std::string wholeGlb(const fs::path& file) {
+  const std::string bytes = readFile(file);
+  const auto word = [&](std::size_t at) {
+    std::uint32_t value = 0;
+    if (at + 4 <= bytes.size()) std::memcpy(&value, bytes.data() + at, 4);
+    return value;
+  };
+  if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0 || word(4) != 2) return "not a glTF 2.0 binary";
+  if (word(8) != bytes.size()) return "header announces " + std::to_string(word(8)) + " bytes, the file has " + std::to_string(bytes.size());
+  const std::uint32_t json_length = word(12);
+  if (20 + static_cast<std::size_t>(json_length) > bytes.size()) return "the JSON chunk runs past the end";
+  const nlohmann::json json = nlohmann::json::parse(bytes.substr(20, json_length));
+  const std::size_t bin = 20 + json_length;
+  const std::uint64_t buffer = json.contains("buffers") ? json["buffers"][0].value("byteLength", std::uint64_t{0}) : 0;
+  if (buffer > 0 && (bin + 8 > bytes.size() || word(bin) < buffer)) return "the binary chunk is shorter than the buffer";
+  return "";
+}
+
+// JavaScript (the viewer's modules): node's syntax check, as an ES module.
+std::string wholeJavaScript(const fs::path& file) {
+  const TempDir dir;
+  fs::copy_file(file, dir / "module.mjs");
+  const CommandResult check = runCommand("node --check " + shellQuote((dir / "module.mjs").string()));
+  return check.exit_code == 0 ? "" : "node --check: " + check.err.substr(0, 200);
+}
+
+std::string wholeText(const fs::path& file) {
+  const std::string text = readFile(file);
+  return !text.empty() && text.back() == '\n' ? "" : "does not end with a whole line";
+}
+
+// A viewer's point tile (data/tiles/<k>.bin beside data/manifest.json): the size its manifest
+// entry's point count gives; any other .bin is a COLMAP depth map.
+std::string wholeBinary(const fs::path& file) {
+  const fs::path manifest = file.parent_path().parent_path() / "manifest.json";
+  if (file.parent_path().filename() != "tiles" || !fs::exists(manifest)) return wholeDepthMap(file);
+  const nlohmann::json points = readJsonFile(manifest).at("points");
+  const std::string name = "tiles/" + file.filename().string();
+  for (const auto& tile : points.at("tiles"))
+    if (tile.at("file") == name) {
+      const std::uint64_t expected = tile.at("count").get<std::uint64_t>() * (points.at("raw_classes").get<bool>() ? 22 : 21);
+      return fs::file_size(file) == expected ? "" : std::to_string(fs::file_size(file)) + " bytes, " + std::to_string(expected) + " expected";
+    }
+  return "not in the viewer's manifest";
+}
+
 // A COLMAP text model is checked whole, once, through its cameras.txt.
 std::string wholeColmapText(const fs::path& file) {
   if (file.filename() != "cameras.txt" && fs::exists(file.parent_path() / "cameras.txt")) return "";
@@ -117,9 +167,9 @@ std::string wholeColmapText(const fs::path& file) {
 const std::map<std::string, Check>& checks() {
   static const std::map<std::string, Check> by_extension = {
       {".json", wholeJson},    {".geojson", wholeGeoJson}, {".las", wholeLas},        {".ply", wholePly},
-      {".obj", wholeObj},      {".drc", wholeDraco},       {".bin", wholeDepthMap},   {".png", wholeImage},
+      {".obj", wholeObj},      {".drc", wholeDraco},       {".bin", wholeBinary},     {".png", wholeImage},
       {".gpkg", wholeVector},  {".csv", wholeVector},      {".html", wholeHtml},      {".ckpt", wholeCheckpoint},
-      {".txt", wholeColmapText}};
+      {".txt", wholeColmapText}, {".glb", wholeGlb},       {".js", wholeJavaScript},  {".LICENSE", wholeText}};
   return by_extension;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Checks that a folder of outputs holds only whole files, for the crash-safety tests (a process
 // killed at a random moment, a full disk): every file under its final name is read to its end by
-// the reader of its kind (ours, OpenMesh, draco_decoder, GDAL, OpenCV, nlohmann-json), and no
+// the reader of its kind (ours, OpenMesh, draco_decoder, GDAL, OpenCV, nlohmann-json, node), and no
 // temporary of an interrupted write is left where none may be.
 
 #include <filesystem>
