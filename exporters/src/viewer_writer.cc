@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <numeric>
 #include <random>
 
 #include "aerial_lift/core/atomic_file.h"

@@ -106,7 +106,7 @@ async function loadTile(tile) {
   tile.geometry.setAttribute('position', new THREE.BufferAttribute(tile.points, 3));
   tile.geometry.setAttribute('color', new THREE.BufferAttribute(tile.colors, 3, true));
   tile.geometry.setDrawRange(0, 0);
-  tile.geometry.boundingBox = new THREE.Box3(new THREE.Vector3(...tile.entry.min), new THREE.Vector3(...tile.entry.max));
+  tile.geometry.boundingBox = tile.box.clone();
   tile.geometry.boundingSphere = tile.geometry.boundingBox.getBoundingSphere(new THREE.Sphere());
   colorTile(tile);
   const points = new THREE.Points(tile.geometry, material);
@@ -121,8 +121,7 @@ async function loadTile(tile) {
 
 // Nearer tiles first; a tile's weight is its point count over its squared distance to the camera.
 function tileWeight(tile) {
-  const box = new THREE.Box3(new THREE.Vector3(...tile.entry.min), new THREE.Vector3(...tile.entry.max));
-  const distance = Math.max(box.distanceToPoint(camera.position), 1);
+  const distance = Math.max(tile.box.distanceToPoint(camera.position), 1);
   return tile.entry.count / (distance * distance);
 }
 
@@ -403,7 +402,8 @@ async function main() {
   stats.tilesTotal = manifest.points.tiles.length;
   $('raw-toggle').hidden = !manifest.points.raw_classes;
   $('show-cameras').parentElement.hidden = manifest.cameras.length === 0;
-  for (const entry of manifest.points.tiles) tiles.push({ entry, state: 'waiting' });
+  for (const entry of manifest.points.tiles)
+    tiles.push({ entry, state: 'waiting', box: new THREE.Box3(new THREE.Vector3(...entry.min), new THREE.Vector3(...entry.max)) });
   bindControls();
   updateLegend();
   drawBaseLayer();

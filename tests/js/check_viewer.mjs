@@ -59,12 +59,15 @@ async function main() {
     await page.screenshot({ path: path.join(outDir, 'viewer-class.png') });
     result.class_view = await canvasFigures(page);
 
-    // Frame rate while the camera orbits (each frame re-shares the point budget).
+    // Frame rate while the camera orbits (each frame re-shares the point budget), counted after a
+    // second of orbiting (the first frames still draw what the still camera drew).
     const orbitingFps = (seconds) => page.evaluate((ms) => new Promise((resolve) => {
-      const viewer = window.alViewer; const start = performance.now(); let count = 0;
+      const viewer = window.alViewer; const start = performance.now(); let count = 0, counting = null;
       const step = (now) => {
-        viewer.orbit(0.01); count += 1;
-        if (now - start < ms) requestAnimationFrame(step); else resolve(count / ((now - start) / 1000));
+        viewer.orbit(0.01);
+        if (counting === null && now - start >= 1000) counting = now;
+        if (counting !== null) count += 1;
+        if (counting === null || now - counting < ms) requestAnimationFrame(step); else resolve(count / ((now - counting) / 1000));
       };
       requestAnimationFrame(step);
     }), seconds * 1000);
