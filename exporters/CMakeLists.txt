@@ -7,7 +7,7 @@ aerial_lift_library(aerial_lift_exporters
           src/building_attributes.cc src/projected_building.cc src/ogr_building_geometry.cc
           src/cityjson_writer.cc src/geojson_writer.cc src/gpkg_writer.cc src/postgis_writer.cc
           src/csv_writer.cc src/report_page.cc src/report_writer.cc
-          src/gltf_writer.cc src/tiles3d_writer.cc src/viewer_writer.cc
+          src/gltf_writer.cc src/tiles3d_writer.cc src/top_view.cc src/viewer_writer.cc
           ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include
   DEPENDS aerial_lift_core aerial_lift_pointcloud aerial_lift_geo aerial_lift_scene draco::draco)

@@ -7,9 +7,11 @@
 
 #include "aerial_lift/core/atomic_file.h"
 #include "aerial_lift/core/error.h"
+#include "aerial_lift/core/image_io.h"
 #include "aerial_lift/core/progress.h"
 #include "aerial_lift/exporters/gltf_writer.h"
 #include "aerial_lift/exporters/projected_building.h"
+#include "top_view.h"
 #include "viewer_assets.h"
 
 namespace aerial_lift {
@@ -74,8 +76,9 @@ struct TileGrid {
 };
 
 // Pass 2: every point appended to its tile's scratch file. Returns the points per tile.
+// The top view of the points is drawn on the way.
 std::vector<std::uint64_t> scatterIntoTiles(const ViewerInput& input, const TileGrid& grid, const Eigen::Vector3d& origin,
-                                            const fs::path& scratch) {
+                                            const fs::path& scratch, TopView& top) {
   std::vector<std::unique_ptr<AtomicFile>> files(static_cast<std::size_t>(grid.tiles()));
   std::vector<std::uint64_t> counts(files.size(), 0);
   const std::unique_ptr<PointSource> source = input.open_points();
@@ -94,6 +97,7 @@ std::vector<std::uint64_t> scatterIntoTiles(const ViewerInput& input, const Tile
         if (index >= input.raw_classes.size()) throw Error("viewer: more points than raw labels");
         point.raw = input.raw_classes[index];
       }
+      top.add(chunk.positions[i], chunk.colors.empty() ? nullptr : &chunk.colors[i]);
       const auto tile = static_cast<std::size_t>(grid.tileOf(chunk.positions[i]));
       if (!files[tile]) files[tile] = std::make_unique<AtomicFile>(scratch / (std::to_string(tile) + ".part"));
       files[tile]->stream().write(reinterpret_cast<const char*>(&point), sizeof(point));
@@ -149,11 +153,13 @@ nlohmann::json writeTile(const fs::path& part, const fs::path& destination, std:
           {"max", vector3(bounds.max())}};
 }
 
+// The tiles' manifest entries; the top view goes to data/ground.png.
 nlohmann::json writePointTiles(const ViewerInput& input, const CloudExtent& extent, const Eigen::Vector3d& origin,
-                               const fs::path& data) {
+                               const fs::path& data, TopView& top) {
   fs::create_directories(data / "tiles");
   const TileGrid grid(extent.bounds, extent.count);
-  const std::vector<std::uint64_t> counts = scatterIntoTiles(input, grid, origin, data / "tiles");
+  const std::vector<std::uint64_t> counts = scatterIntoTiles(input, grid, origin, data / "tiles", top);
+  writeRgbaImage(data / "ground.png", top.image());
   nlohmann::json tiles = nlohmann::json::array();
   Progress progress("viewer: shuffle", static_cast<std::uint64_t>(grid.tiles()), "tiles");
   for (int tile = 0; tile < grid.tiles(); ++tile) {
@@ -238,7 +244,8 @@ ViewerSummary writeViewer(const fs::path& folder, const ViewerInput& input) {
   writeDirectoryAtomically(folder, [&](const fs::path& temporary) {
     writeAssets(temporary);
     const fs::path data = temporary / "data";
-    const nlohmann::json tiles = writePointTiles(input, extent, origin, data);
+    TopView top(extent.bounds, extent.count);
+    const nlohmann::json tiles = writePointTiles(input, extent, origin, data, top);
     summary.tiles = tiles.size();
     summary.buildings = writeBuildings(*input.buildings, origin, data);
     nlohmann::json classes = nlohmann::json::array();
@@ -253,6 +260,10 @@ ViewerSummary writeViewer(const fs::path& folder, const ViewerInput& input) {
         {"crs", input.buildings->crs.code()},
         {"bounds", {{"min", vector3(extent.bounds.min() - origin)}, {"max", vector3(extent.bounds.max() - origin)}}},
         {"classes", classes},
+        {"base_layer", {{"image", "ground.png"},
+                        {"min", {top.min().x() - origin.x(), top.min().y() - origin.y()}},
+                        {"max", {top.max().x() - origin.x(), top.max().y() - origin.y()}},
+                        {"z", extent.bounds.min().z() - origin.z()}}},
         {"points", {{"count", extent.count}, {"colors", extent.colors}, {"raw_classes", !input.raw_classes.empty()},
                     {"tiles", tiles}}},
         {"buildings", summary.buildings > 0 ? nlohmann::json({{"mesh", "buildings.glb"}, {"count", summary.buildings}})

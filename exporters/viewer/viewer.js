@@ -27,7 +27,8 @@ const sun = new THREE.DirectionalLight(0xffffff, 1.6);
 sun.position.set(0.4, -0.6, 1.0);
 scene.add(sun);
 
-const layers = { points: new THREE.Group(), buildings: new THREE.Group(), footprints: new THREE.Group(), cameras: new THREE.Group() };
+const layers = { points: new THREE.Group(), buildings: new THREE.Group(), footprints: new THREE.Group(), cameras: new THREE.Group(),
+                 base: new THREE.Group() };
 for (const group of Object.values(layers)) scene.add(group);
 
 let manifest = null;
@@ -214,6 +215,18 @@ function drawBaseLayer() {
   grid.rotation.x = Math.PI / 2;
   grid.position.set((min[0] + max[0]) / 2, (min[1] + max[1]) / 2, min[2]);
   scene.add(grid);
+  // The points seen from above (data/ground.png) on a plane just under the lowest point.
+  const base = manifest.base_layer;
+  if (!base) return;
+  new THREE.TextureLoader().load('data/' + base.image, (texture) => {
+    texture.colorSpace = THREE.SRGBColorSpace;
+    const width = base.max[0] - base.min[0], height = base.max[1] - base.min[1];
+    const plane = new THREE.Mesh(new THREE.PlaneGeometry(width, height),
+                                 new THREE.MeshBasicMaterial({ map: texture, transparent: true, depthWrite: false }));
+    plane.position.set(base.min[0] + width / 2, base.min[1] + height / 2, base.z - 0.05);
+    layers.base.add(plane);
+    redraw();
+  }, undefined, fail);
 }
 
 function frameScene() {

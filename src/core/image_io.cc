@@ -64,4 +64,10 @@ void writeRgbImage(const std::filesystem::path& path, const cv::Mat3b& rgb) {
   writeImage(path, bgr);
 }
 
+void writeRgbaImage(const std::filesystem::path& path, const cv::Mat4b& rgba) {
+  cv::Mat4b bgra;
+  cv::cvtColor(rgba, bgra, cv::COLOR_RGBA2BGRA);
+  writeImage(path, bgra);
+}
+
 }  // namespace aerial_lift

@@ -88,9 +88,10 @@ void expectThePageDrawsAndAnswersClicks(const Demo& d) {
   for (int k = 0; k < 3; ++k)
     change += std::abs(page["class_view"]["mean_color"][k].get<double>() - page["height_view"]["mean_color"][k].get<double>());
   EXPECT_GT(change, 20.0) << page.dump();
+  EXPECT_GT(page["base_view"]["drawn_fraction"].get<double>(), 0.05) << "no base layer";
   EXPECT_TRUE(page["raw_available"].get<bool>());
   EXPECT_GT(page["raw_view"]["drawn_fraction"].get<double>(), 0.02);
-  for (const char* shot : {"viewer-class.png", "viewer-building.png", "viewer-height.png", "viewer-raw.png"})
+  for (const char* shot : {"viewer-class.png", "viewer-building.png", "viewer-base.png", "viewer-height.png", "viewer-raw.png"})
     testing::keepArtefact(shots / shot, shot);
 }
 

@@ -1,8 +1,8 @@
 // writeViewer: the folder the page loads. Every point lands in exactly one tile with its attributes
 // and raw class, tiles lie in the manifest with their counts and bounds, a tile's first points are
 // spread over it (shuffled), the page and three.js are there, and the buildings, inventory rows
-// and footprints are in the viewer's frame. A raw-label count that does not match is an error that
-// leaves nothing.
+// and footprints are in the viewer's frame; the base layer is the points from above, north up. A
+// raw-label count that does not match is an error that leaves nothing.
 #include "aerial_lift/exporters/viewer_writer.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstring>
 #include <Eigen/Geometry>
+#include <opencv2/imgcodecs.hpp>
 #include <map>
 #include <tuple>
 
@@ -141,6 +142,49 @@ TEST(ViewerWriter, EveryPointOnceInTilesOfShuffledPointsWithTheBuildingsInTheSam
     nearest = std::min(nearest, (origin + Eigen::Vector3d(corner[0], corner[1], corner[2]) - Eigen::Vector3d(0, 0, 2)).norm());
   EXPECT_LT(nearest, 1e-9);
   EXPECT_GT(std::filesystem::file_size(dir / "viewer" / "data" / "buildings.glb"), 1000u);
+}
+
+TEST(ViewerWriter, TheBaseLayerShowsTheHighestPointOfEachCellNorthUp) {
+  // Ground on a 1 m grid, green north of y = 0 and blue south of it, and a red 10 m square roof at
+  // 5 m over ground points at x 0..10, y 20..30.
+  PointChunk points;
+  const auto add = [&](double x, double y, double z, Rgb8 color) {
+    points.positions.push_back(Eigen::Vector3d(x, y, z));
+    points.colors.push_back(color);
+    points.classes.push_back(2);
+    points.building_ids.push_back(0);
+    points.confidences.push_back(255);
+  };
+  for (int y = -50; y < 50; ++y)
+    for (int x = -50; x < 50; ++x) add(x + 0.5, y + 0.5, 0.0, y >= 0 ? Rgb8{0, 200, 0} : Rgb8{0, 0, 200});
+  for (int y = 20; y < 30; ++y)
+    for (int x = 0; x < 10; ++x) add(x + 0.5, y + 0.5, 5.0, Rgb8{220, 0, 0});
+  const Georeference georeference = testing::shenzhenGeoreference();
+  const BuildingInventory inventory = testing::testInventory(georeference);
+  const BuildingExportContext context{inventory, georeference, utmCrs(49, true), "run", {}, ""};
+  const ClassTable classes = ClassTable::defaults();
+  ViewerInput input;
+  input.open_points = [&] { return std::make_unique<MemoryPointSource>(points); };
+  input.buildings = &context;
+  input.classes = &classes;
+  const TempDir dir;
+  writeViewer(dir / "viewer", input);
+
+  const nlohmann::json manifest = readJsonFile(dir / "viewer" / "data" / "manifest.json");
+  const nlohmann::json& base = manifest["base_layer"];
+  const cv::Mat image = cv::imread((dir / "viewer" / "data" / base["image"].get<std::string>()).string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(image.type(), CV_8UC4);
+  const Eigen::Vector3d origin(manifest["origin_enu"][0], manifest["origin_enu"][1], manifest["origin_enu"][2]);
+  // The pixel of an ENU ground-plan position, row 0 at the north edge; BGRA.
+  const auto at = [&](double x, double y) {
+    const double u = (x - origin.x() - base["min"][0].get<double>()) / (base["max"][0].get<double>() - base["min"][0].get<double>());
+    const double v = (base["max"][1].get<double>() - (y - origin.y())) / (base["max"][1].get<double>() - base["min"][1].get<double>());
+    return image.at<cv::Vec4b>(static_cast<int>(v * image.rows), static_cast<int>(u * image.cols));
+  };
+  EXPECT_EQ(at(-30.0, 40.0), cv::Vec4b(0, 200, 0, 255));   // north: green
+  EXPECT_EQ(at(-30.0, -40.0), cv::Vec4b(200, 0, 0, 255));  // south: blue (B first)
+  EXPECT_EQ(at(5.0, 25.0), cv::Vec4b(0, 0, 220, 255));     // the roof over the ground: red
+  EXPECT_NEAR(base["z"].get<double>() + origin.z(), 0.0, 1e-9);
 }
 
 TEST(ViewerWriter, RawLabelsOfAnotherCountAreAnErrorAndLeaveNothing) {

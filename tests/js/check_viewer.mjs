@@ -2,7 +2,8 @@
 // WebGL through SwiftShader) and prints what it saw as JSON: the page's own counts (points drawn,
 // tiles, buildings, load time, frame rate over a few seconds of orbiting and the points drawn
 // while and after it), how much of each
-// screenshot is not background, the building panel after a click on a building's roof, and the
+// screenshot is not background, the building panel after a click on a building's roof, the base
+// layer with the footprints alone, and the
 // colouring before and after switching it from class to height (and to the raw labels where the
 // run has them). Screenshots go to OUT_DIR.
 // With --budgets, also the frame rate while orbiting at point budgets of 0.1, 0.3, 1 and 3 M points.
@@ -101,6 +102,15 @@ async function main() {
       });
       await page.screenshot({ path: path.join(outDir, 'viewer-building.png') });
     }
+
+    // The base layer (the points from above) and the footprints alone.
+    await page.uncheck('#show-points');
+    await page.uncheck('#show-buildings');
+    await frames(page, 5);
+    await page.screenshot({ path: path.join(outDir, 'viewer-base.png') });
+    result.base_view = await canvasFigures(page);
+    await page.check('#show-points');
+    await page.check('#show-buildings');
 
     await page.selectOption('#color-mode', 'height');
     await frames(page, 5);

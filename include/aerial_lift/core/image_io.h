@@ -18,6 +18,8 @@ cv::Mat readSingleChannelImage(const std::filesystem::path& path, int depth);
 
 // Writes atomically; the format follows the extension (PNG for labels and 16-bit ids).
 void writeRgbImage(const std::filesystem::path& path, const cv::Mat3b& rgb);
+// 8-bit RGB with alpha (PNG).
+void writeRgbaImage(const std::filesystem::path& path, const cv::Mat4b& rgba);
 void writeImage(const std::filesystem::path& path, const cv::Mat& image);
 
 }  // namespace aerial_lift

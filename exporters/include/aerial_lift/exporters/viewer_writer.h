@@ -6,6 +6,7 @@
 //   data/tiles/<k>.bin                           the labelled points in ground-plan tiles
 //   data/buildings.glb                           the building meshes (buildingsGlb), ENU - origin
 //   data/inventory.json, data/footprints.json    the inventory rows and footprints by building id
+//   data/ground.png                              the points seen from above: the base layer (top_view.h)
 // Coordinates are the scene's ENU metres minus manifest.origin_enu (z up). A tile file holds its n
 // points as arrays, one after the other: float32 x y z (12n), uint32 building id (4n), uint8 r g b
 // (3n), uint8 class (n), uint8 raw class (n, when manifest.points.raw_classes), uint8 confidence
