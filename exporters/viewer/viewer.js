@@ -1,8 +1,8 @@
 // The aerial_lift viewer's script: loads data/manifest.json, streams the point tiles in order of
 // their nearness to the camera, draws a prefix of each tile within the point budget (a tile's
 // points are shuffled, so a prefix is a uniform sample: the level of detail), and shows the
-// buildings, footprints and survey cameras. window.alViewer reports what is drawn (for the tests
-// and for measuring frame rate and load time).
+// buildings, footprints, base layer and survey cameras. window.alViewer reports what is drawn (for
+// the tests and for measuring frame rate and load time).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
@@ -170,7 +170,6 @@ async function loadBuildings() {
   const gltf = await new GLTFLoader().loadAsync('data/' + manifest.buildings.mesh);
   gltf.scene.rotation.x = Math.PI / 2;  // glTF's y-up back to the data's z-up
   layers.buildings.add(gltf.scene);
-  gltf.scene.updateMatrixWorld(true);
   gltf.scene.traverse((o) => { if (o.isMesh) o.material = o.material.clone(); });
   stats.buildings = manifest.buildings.count;
   redraw();
@@ -183,7 +182,6 @@ async function loadFootprints() {
     for (const ring of footprint.rings) {
       const points = ring.map((p) => new THREE.Vector3(p[0], p[1], p[2] + 0.2));
       const line = new THREE.LineLoop(new THREE.BufferGeometry().setFromPoints(points), material);
-      line.userData.buildingId = footprint.building_id;
       layers.footprints.add(line);
     }
   }
