@@ -37,6 +37,10 @@ struct Region {
     north = std::max(north, r.north), low = std::min(low, r.low), high = std::max(high, r.high);
   }
   nlohmann::json json() const { return {{"region", {west, south, east, north, low, high}}}; }
+  static Region of(const nlohmann::json& region) {
+    const auto at = [&](int k) { return region[k].get<double>(); };
+    return {at(0), at(1), at(2), at(3), at(4), at(5)};
+  }
 };
 
 // ENU at the georeference's origin -> ECEF, column-major as tileset.json wants it.
@@ -82,7 +86,7 @@ class TilesetBuilder {
       if (inside.empty()) continue;
       nlohmann::json child = tile(inside, Eigen::AlignedBox2d(low, high), name + std::to_string(quadrant), depth + 1);
       error = std::max(error, child["geometricError"].get<double>());
-      region.extend(regionOf(inside));
+      region.extend(Region::of(child["boundingVolume"]["region"]));
       children.push_back(std::move(child));
     }
     for (const std::size_t m : members) error = std::max(error, buildings_[m].source->height);

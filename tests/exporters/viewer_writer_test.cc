@@ -66,16 +66,26 @@ Tile readTile(const std::filesystem::path& path, std::size_t n) {
   return tile;
 }
 
-TEST(ViewerWriter, EveryPointOnceInTilesOfShuffledPointsWithTheBuildingsInTheSameFrame) {
-  const Georeference georeference = testing::shenzhenGeoreference();
-  const BuildingInventory inventory = testing::testInventory(georeference);
-  const BuildingExportContext context{inventory, georeference, utmCrs(49, true), "run", {}, ""};
-  const ClassTable classes = ClassTable::defaults();
-  const PointChunk points = gridPoints();
+// What every test gives writeViewer: the hand-made inventory in Shenzhen, the default classes and
+// `points` as the cloud.
+struct ViewerSetup {
+  explicit ViewerSetup(PointChunk cloud) : points(std::move(cloud)) {
+    input.open_points = [this] { return std::make_unique<MemoryPointSource>(points); };
+    input.buildings = &context;
+    input.classes = &classes;
+  }
+  Georeference georeference = testing::shenzhenGeoreference();
+  BuildingInventory inventory = testing::testInventory(georeference);
+  BuildingExportContext context{inventory, georeference, utmCrs(49, true), "run", {}, ""};
+  ClassTable classes = ClassTable::defaults();
+  PointChunk points;
   ViewerInput input;
-  input.open_points = [&] { return std::make_unique<MemoryPointSource>(points); };
-  input.buildings = &context;
-  input.classes = &classes;
+};
+
+TEST(ViewerWriter, EveryPointOnceInTilesOfShuffledPointsWithTheBuildingsInTheSameFrame) {
+  ViewerSetup setup(gridPoints());
+  const PointChunk& points = setup.points;
+  ViewerInput& input = setup.input;
   for (std::size_t i = 0; i < points.size(); ++i) input.raw_classes.push_back(static_cast<std::uint8_t>((i / 7) % 5));
   input.title = "test";
   const TempDir dir;
@@ -159,16 +169,9 @@ TEST(ViewerWriter, TheBaseLayerShowsTheHighestPointOfEachCellNorthUp) {
     for (int x = -50; x < 50; ++x) add(x + 0.5, y + 0.5, 0.0, y >= 0 ? Rgb8{0, 200, 0} : Rgb8{0, 0, 200});
   for (int y = 20; y < 30; ++y)
     for (int x = 0; x < 10; ++x) add(x + 0.5, y + 0.5, 5.0, Rgb8{220, 0, 0});
-  const Georeference georeference = testing::shenzhenGeoreference();
-  const BuildingInventory inventory = testing::testInventory(georeference);
-  const BuildingExportContext context{inventory, georeference, utmCrs(49, true), "run", {}, ""};
-  const ClassTable classes = ClassTable::defaults();
-  ViewerInput input;
-  input.open_points = [&] { return std::make_unique<MemoryPointSource>(points); };
-  input.buildings = &context;
-  input.classes = &classes;
+  ViewerSetup setup(points);
   const TempDir dir;
-  writeViewer(dir / "viewer", input);
+  writeViewer(dir / "viewer", setup.input);
 
   const nlohmann::json manifest = readJsonFile(dir / "viewer" / "data" / "manifest.json");
   const nlohmann::json& base = manifest["base_layer"];
@@ -188,18 +191,10 @@ TEST(ViewerWriter, TheBaseLayerShowsTheHighestPointOfEachCellNorthUp) {
 }
 
 TEST(ViewerWriter, RawLabelsOfAnotherCountAreAnErrorAndLeaveNothing) {
-  const Georeference georeference = testing::shenzhenGeoreference();
-  const BuildingInventory inventory = testing::testInventory(georeference);
-  const BuildingExportContext context{inventory, georeference, utmCrs(49, true), "run", {}, ""};
-  const ClassTable classes = ClassTable::defaults();
-  const PointChunk points = gridPoints();
-  ViewerInput input;
-  input.open_points = [&] { return std::make_unique<MemoryPointSource>(points); };
-  input.buildings = &context;
-  input.classes = &classes;
-  input.raw_classes.assign(10, 1);
+  ViewerSetup setup(gridPoints());
+  setup.input.raw_classes.assign(10, 1);
   const TempDir dir;
-  EXPECT_THROW(writeViewer(dir / "viewer", input), Error);
+  EXPECT_THROW(writeViewer(dir / "viewer", setup.input), Error);
   EXPECT_FALSE(std::filesystem::exists(dir / "viewer"));
 }
 
