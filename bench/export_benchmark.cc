@@ -17,6 +17,7 @@
 #include "aerial_lift/exporters/ply_point_writer.h"
 #include "aerial_lift/exporters/point_export.h"
 #include "aerial_lift/geo/crs_transform.h"
+#include "aerial_lift/pointcloud/las_reader.h"
 #include "aerial_lift/scene/class_table.h"
 
 #include "peak_memory.h"
@@ -27,6 +28,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr double kLasTargetPointsPerSecond = 20e6;
+constexpr double kLazTargetPointsPerSecond = 5e6;
 constexpr double kHalfSide = 500.0;     // metres: a 1 km x 1 km city
 constexpr double kBlock = 100.0;        // street grid
 constexpr double kLot = 50.0;           // four lots per block
@@ -34,6 +36,37 @@ constexpr double kBuildingSide = 36.0;  // footprint side, centred on its lot
 
 double secondsSince(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+// The points of a chunk along a Z-order curve over 1 m cells: a survey delivers points in spatial
+// runs (scan lines, tiles), which is what point compressors such as LAZ predict from.
+PointChunk inSurveyOrder(const PointChunk& points) {
+  const auto spread = [](std::uint32_t v) {
+    std::uint64_t x = v;
+    x = (x | (x << 16)) & 0x0000FFFF0000FFFFull;
+    x = (x | (x << 8)) & 0x00FF00FF00FF00FFull;
+    x = (x | (x << 4)) & 0x0F0F0F0F0F0F0F0Full;
+    x = (x | (x << 2)) & 0x3333333333333333ull;
+    return (x | (x << 1)) & 0x5555555555555555ull;
+  };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto cell = [](double v) { return static_cast<std::uint32_t>(std::max(0.0, v + 2 * kHalfSide)); };
+    keys[i] = {spread(cell(points.positions[i].x())) | (spread(cell(points.positions[i].y())) << 1),
+               static_cast<std::uint32_t>(i)};
+  }
+  std::sort(keys.begin(), keys.end());
+  PointChunk ordered;
+  ordered.resize(points.size(), false, true, true);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const std::size_t from = keys[i].second;
+    ordered.positions[i] = points.positions[from];
+    ordered.colors[i] = points.colors[from];
+    ordered.classes[i] = points.classes[from];
+    ordered.building_ids[i] = points.building_ids[from];
+    ordered.confidences[i] = points.confidences[from];
+  }
+  return ordered;
 }
 
 // Synthetic labelled points, drawn from one random stream.
@@ -45,7 +78,7 @@ class SyntheticCity {
     PointChunk points;
     points.resize(count, false, true, true);
     for (std::size_t i = 0; i < count; ++i) point(points, i);
-    return points;
+    return inSurveyOrder(points);
   }
 
  private:
@@ -192,6 +225,16 @@ nlohmann::json rate(double elapsed, std::uint64_t points) {
   return {{"seconds", elapsed}, {"points_per_second", elapsed > 0 ? points / elapsed : 0.0}};
 }
 
+// Reads a LAS or LAZ file back whole (raw records) and records the reading speed.
+void recordReading(nlohmann::json& stage, const std::filesystem::path& path) {
+  const auto start = Clock::now();
+  LasReader reader(path);
+  std::vector<std::uint8_t> records;
+  std::uint64_t points = 0;
+  while (reader.readRawRecords(std::size_t{1} << 20, records)) points += records.size() / reader.header().point_record_length;
+  stage["read"] = rate(secondsSince(start), points);
+}
+
 // Adds the file's size to a stage's figures and removes the file.
 void recordFile(nlohmann::json& stage, const std::filesystem::path& path, std::uint64_t points) {
   const auto bytes = std::filesystem::file_size(path);
@@ -238,26 +281,37 @@ nlohmann::json runExportBenchmark(const ExportBenchmarkOptions& options) {
   // One pass over the city: each chunk converted, then written as LAS and as PLY.
   {
     SyntheticCitySource city(classes, options.seed, n, options.chunk_points);
-    LasWriter las;
+    LasWriter las, laz(LasWriter::Compression::Laz);
     PlyWriter ply;
-    const std::filesystem::path las_path = scratch.path() / "points.las", ply_path = scratch.path() / "points.ply";
-    StageTimer conversion, las_time, ply_time;
+    const std::filesystem::path las_path = scratch.path() / "points.las", ply_path = scratch.path() / "points.ply",
+                                laz_path = scratch.path() / "points.laz";
+    StageTimer conversion, las_time, ply_time, laz_time;
     las_time.time([&] { las.open(las_path, description); });
     ply_time.time([&] { ply.open(ply_path, description); });
+    laz_time.time([&] { laz.open(laz_path, description); });
     PointChunk chunk;
     while (city.read(options.chunk_points, chunk)) {
       conversion.time([&] { transform.fromEnu(chunk.positions); });
       las_time.time([&] { las.write(chunk); });
       ply_time.time([&] { ply.write(chunk); });
+      laz_time.time([&] { laz.write(chunk); });
     }
     const double las_in_write = las_time.seconds();
     las_time.time([&] { las.commit(); });
     ply_time.time([&] { ply.commit(); });
+    laz_time.time([&] { laz.commit(); });
     result["generate_points_per_second"] = n / std::max(1e-9, city.generationSeconds());
     stages["enu_to_utm"] = rate(conversion.seconds(), n);
     stages["las"] = rate(las_time.seconds(), n);
     stages["las"]["seconds_in_write"] = las_in_write;
     stages["las"]["target_points_per_second"] = kLasTargetPointsPerSecond;
+    stages["laz"] = rate(laz_time.seconds(), n);
+    stages["laz"]["target_points_per_second"] = kLazTargetPointsPerSecond;
+    recordReading(stages["las"], las_path);
+    recordReading(stages["laz"], laz_path);
+    stages["laz"]["compression_ratio"] = static_cast<double>(std::filesystem::file_size(las_path)) /
+                                         static_cast<double>(std::filesystem::file_size(laz_path));
+    recordFile(stages["laz"], laz_path, n);
     recordFile(stages["las"], las_path, n);
     stages["ply"] = rate(ply_time.seconds(), n);
     recordFile(stages["ply"], ply_path, n);

@@ -1,12 +1,13 @@
 # exporters/: one writer per output format.
 aerial_lift_library(aerial_lift_exporters
-  SOURCES src/las_writer.cc
+  SOURCES src/las_writer.cc src/copc_octree.cc src/copc_point_data.cc
           src/announced_point_set.cc src/ply_point_writer.cc src/draco_support.cc
           src/draco_point_writer.cc src/point_writer_registry.cc src/point_export.cc
           src/mesh_writers.cc src/ply_mesh_writer.cc src/obj_mesh_writer.cc src/draco_mesh_writer.cc
           src/building_attributes.cc src/projected_building.cc src/ogr_building_geometry.cc
           src/cityjson_writer.cc src/geojson_writer.cc src/gpkg_writer.cc src/postgis_writer.cc
-          src/csv_writer.cc src/report_page.cc src/report_writer.cc
+          src/csv_writer.cc src/report_page.cc src/report_writer.cc src/postgres_connection.cc
+          src/pgpointcloud_writer.cc
           src/gltf_writer.cc src/tiles3d_writer.cc src/top_view.cc src/viewer_writer.cc
           ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -36,6 +36,18 @@ void readLas(const std::filesystem::path& folder) {
   }
 }
 
+// LAZ: the chunk table, every chunk decoded as raw records and as points.
+void readLaz(const std::filesystem::path& folder) {
+  LasReader records(folder / "points.laz");
+  std::vector<std::uint8_t> raw;
+  while (records.readRawRecords(512, raw)) {
+  }
+  LasReader points(folder / "points.laz");
+  PointChunk chunk;
+  while (points.read(512, chunk)) {
+  }
+}
+
 void readPly(const std::filesystem::path& folder) {
   PlyReader reader(folder / "points.ply");
   PointChunk chunk;
@@ -69,6 +81,7 @@ const std::vector<FuzzedReader>& fuzzedReaders() {
   using Path = const std::filesystem::path&;
   static const std::vector<FuzzedReader> readers = {
       {"las_reader", {"points.las"}, readLas},
+      {"laz_reader", {"points.laz"}, readLaz},
       {"ply_reader", {"points.ply"}, readPly},
       {"colmap_text", {"cameras.txt", "images.txt", "points3D.txt"},
        [](Path f) { validateSparseModel(readSparseModelText(f), f, ColmapFormat::Text); }},

@@ -73,9 +73,9 @@ if command -v colmap >/dev/null 2>&1 && [ ! -s "$build/corpus/colmap_binary/mini
   rm -rf "$binary"
 fi
 
-# Inputs as long as the seeds of a LAS file (its points and EVLRs lie past the first 4 kB, where
+# Inputs as long as the seeds of a LAS or LAZ file (its points and EVLRs lie past the first 4 kB, where
 # libFuzzer stops by default); the other readers keep the default.
-max_len() { if [ "$1" = las_reader ]; then echo -max_len=131072; fi; }
+max_len() { if [ "$1" = las_reader ] || [ "$1" = laz_reader ]; then echo -max_len=131072; fi; }
 # "executions N, coverage E edges (F features), corpus C inputs" of a finished target.
 summary() {
   local log="$build/findings/$1/log.txt"

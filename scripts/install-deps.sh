@@ -18,7 +18,7 @@ $SUDO apt-get install -y --no-install-recommends \
   libopencv-dev libtbb-dev libgdal-dev nlohmann-json3-dev libcli11-dev libembree-dev \
   libnanoflann-dev libgtest-dev libgmock-dev libpq-dev libexiv2-dev libopenmpi-dev openmpi-bin \
   libtinygltf-dev libcpp-httplib-dev \
-  colmap draco gdal-bin python3-gdal proj-bin libimage-exiftool-perl postgresql-15-postgis-3 chromium \
+  colmap draco gdal-bin python3-gdal proj-bin libimage-exiftool-perl postgresql-15-postgis-3 postgresql-15-pointcloud chromium \
   fonts-dejavu-core
 # Node.js for the independent JavaScript readers (the machine's own Node.js if it has one).
 if ! command -v npm >/dev/null 2>&1; then

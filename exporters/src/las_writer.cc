@@ -1,5 +1,6 @@
 // LAS 1.4 writer (ASPRS LAS 1.4 R15, point data record format 7), written by hand: Debian 12
-// packages no LAS library (no PDAL, libLAS or LASzip).
+// packages no LAS library (no PDAL, libLAS or LASzip). LAZ: the same records, compressed by
+// LazRecordWriter.
 #include "aerial_lift/exporters/las_writer.h"
 
 #include <algorithm>
@@ -11,7 +12,9 @@
 #include <sstream>
 
 #include "aerial_lift/pointcloud/las_extra_bytes.h"
+#include "aerial_lift/exporters/copc_point_data.h"
 #include "aerial_lift/pointcloud/las_format.h"
+#include "aerial_lift/pointcloud/laz/laz_items.h"
 #include "aerial_lift/scene/class_table.h"
 
 namespace aerial_lift {
@@ -53,6 +56,15 @@ LasVlr extraBytesVlr() {
   vlr.record_id = 4;
   vlr.description = "Extra Bytes Record";
   vlr.payload = encodeLasExtraBytes({building, confidence});
+  return vlr;
+}
+
+LasVlr lazVlr(const LazParameters& parameters) {
+  LasVlr vlr;
+  vlr.user_id = LazParameters::kUserId;
+  vlr.record_id = LazParameters::kRecordId;
+  vlr.description = "aerial_lift (LASzip compatible)";
+  vlr.payload = encodeLazVlr(parameters);
   return vlr;
 }
 
@@ -130,11 +142,19 @@ void LasWriter::open(const std::filesystem::path& path, const PointSetDescriptio
                   " m, more than LAS can hold at scale 0.001 (2147 km)");
   }
 
-  std::vector<LasVlr> vlrs{wktVlr(description.crs.wkt1)};
+  std::vector<LasVlr> vlrs;
+  const bool copc = compression_ == Compression::Copc;
+  if (copc) vlrs.push_back(copcInfoVlr(CopcInfo()));  // first, as COPC wants; filled at commit()
+  vlrs.push_back(wktVlr(description.crs.wkt1));
   if (labels_) {
     vlrs.push_back(extraBytesVlr());
     vlrs.push_back(lookupVlr());
   }
+  const LazParameters laz = LazParameters::forPointFormat(
+      kPointFormat, header_.point_record_length - lasPointLayout(kPointFormat).size,
+      copc ? LazParameters::kVariableChunkSize : kLazChunkSize);
+  header_.laz_compressed = compression_ != Compression::None;
+  if (header_.laz_compressed) vlrs.push_back(lazVlr(laz));
   std::vector<std::uint8_t> encoded_vlrs;
   for (const LasVlr& vlr : vlrs) {
     std::vector<std::uint8_t> bytes;
@@ -159,6 +179,9 @@ void LasWriter::open(const std::filesystem::path& path, const PointSetDescriptio
                         static_cast<std::streamsize>(placeholder.size()));
   file_->stream().write(reinterpret_cast<const char*>(encoded_vlrs.data()),
                         static_cast<std::streamsize>(encoded_vlrs.size()));
+  laz_.reset();
+  copc_records_.clear();
+  if (compression_ == Compression::Laz) laz_ = std::make_unique<LazRecordWriter>(file_->stream(), laz);
 }
 
 void LasWriter::write(const PointChunk& chunk) {
@@ -174,12 +197,19 @@ void LasWriter::write(const PointChunk& chunk) {
     for (std::size_t begin = 0; begin < n; begin += kBlockPoints) {
       const std::size_t end = std::min(n, begin + kBlockPoints);
       encode(chunk, begin, end);
-      file_->stream().write(reinterpret_cast<const char*>(buffer_.data()),
-                            static_cast<std::streamsize>(buffer_.size()));
+      if (compression_ == Compression::Copc)
+        copc_records_.insert(copc_records_.end(), buffer_.begin(), buffer_.end());
+      else if (laz_)
+        laz_->write(buffer_.data(), end - begin);
+      else
+        file_->stream().write(reinterpret_cast<const char*>(buffer_.data()),
+                              static_cast<std::streamsize>(buffer_.size()));
       written_ += end - begin;
     }
   } catch (...) {
     // A failed write abandons the file: nothing will appear at the destination.
+    laz_.reset();
+    copc_records_ = {};
     file_.reset();
     throw;
   }
@@ -257,6 +287,19 @@ void LasWriter::commit() {
     header_.max[a] = written_ ? max_[a] * kScale + header_.offset[a] : 0.0;
   }
   std::ofstream& out = file_->stream();
+  if (laz_) {
+    laz_->finish();
+    laz_.reset();
+  }
+  if (compression_ == Compression::Copc) {
+    const CopcPointData copc = writeCopcPointData(out, header_, copc_records_);
+    copc_records_ = {};
+    header_.evlr_offset = copc.hierarchy_evlr_offset;
+    header_.evlr_count = 1;
+    const std::vector<std::uint8_t> info = copcInfoVlr(copc.info).payload;
+    out.seekp(static_cast<std::streamoff>(header_.header_size + kLasVlrHeaderSize));
+    out.write(reinterpret_cast<const char*>(info.data()), static_cast<std::streamsize>(info.size()));
+  }
   const std::vector<std::uint8_t> header = encodeLasHeader(header_);
   out.seekp(0);
   out.write(reinterpret_cast<const char*>(header.data()),

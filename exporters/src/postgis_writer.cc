@@ -1,120 +1,17 @@
 #include "aerial_lift/exporters/postgis_writer.h"
 
-#include <libpq-fe.h>
-
-#include <cctype>
 #include <cstdio>
-#include <memory>
 #include <optional>
-#include <regex>
 #include <set>
 #include <variant>
 
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/exporters/ogr_building_geometry.h"
 #include "aerial_lift/exporters/projected_building.h"
+#include "postgres_connection.h"
 
 namespace aerial_lift {
 namespace {
-
-// Multi-line server and libpq messages as one line.
-std::string oneLine(std::string text) {
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
-  std::string line;
-  for (char c : text) {
-    if (c == '\n') {
-      line += "; ";
-      continue;
-    }
-    if (c == '\r' || c == '\t') c = ' ';
-    if (c != ' ' || line.empty() || line.back() != ' ') line += c;
-  }
-  return line;
-}
-
-// "PostgreSQL host=... port=... dbname=... user=..." from the DSN, without the password.
-std::string describeTarget(const std::string& dsn) {
-  char* parse_error = nullptr;
-  PQconninfoOption* options = PQconninfoParse(dsn.c_str(), &parse_error);
-  if (!options) {
-    const std::string problem = parse_error ? oneLine(parse_error) : "out of memory";
-    PQfreemem(parse_error);
-    throw Error("PostgreSQL connection string: " + problem);
-  }
-  std::string target = "PostgreSQL";
-  for (const std::string wanted : {"host", "hostaddr", "port", "dbname", "user"})
-    for (PQconninfoOption* option = options; option->keyword; ++option)
-      if (option->keyword == wanted && option->val && *option->val)
-        target += " " + wanted + "=" + option->val;
-  PQconninfoFree(options);
-  return target;
-}
-
-struct ResultDeleter {
-  void operator()(PGresult* result) const { PQclear(result); }
-};
-using Result = std::unique_ptr<PGresult, ResultDeleter>;
-
-struct ConnectionDeleter {
-  void operator()(PGconn* connection) const { PQfinish(connection); }
-};
-
-// Parameter values as text; nullopt is SQL NULL.
-using Parameters = std::vector<std::optional<std::string>>;
-
-class Connection {
- public:
-  Connection(const std::string& dsn, std::string target) : target_(std::move(target)) {
-    const char* const keywords[] = {"connect_timeout", "application_name", "dbname", nullptr};
-    const char* const values[] = {"10", "aerial_lift", dsn.c_str(), nullptr};
-    // libpq answers a failed connection with a connection object too, which must be finished:
-    // held from here on, so that the throws below release it.
-    connection_.reset(PQconnectdbParams(keywords, values, 1));
-    if (!connection_) fail("cannot connect: out of memory");
-    if (PQstatus(connection_.get()) != CONNECTION_OK)
-      fail("cannot connect: " + oneLine(PQerrorMessage(connection_.get())));
-    PQsetNoticeProcessor(connection_.get(), [](void*, const char*) {}, nullptr);
-  }
-  Connection(const Connection&) = delete;
-  Connection& operator=(const Connection&) = delete;
-
-  Result execute(const std::string& sql, const Parameters& parameters = {}) {
-    std::vector<const char*> values;
-    for (const auto& parameter : parameters) values.push_back(parameter ? parameter->c_str() : nullptr);
-    return check(PQexecParams(connection_.get(), sql.c_str(), static_cast<int>(values.size()), nullptr,
-                              values.data(), nullptr, nullptr, 0),
-                 sql);
-  }
-
-  void prepare(const std::string& name, const std::string& sql) {
-    check(PQprepare(connection_.get(), name.c_str(), sql.c_str(), 0, nullptr), sql);
-  }
-
-  void executePrepared(const std::string& name, const Parameters& parameters) {
-    std::vector<const char*> values;
-    for (const auto& parameter : parameters) values.push_back(parameter ? parameter->c_str() : nullptr);
-    check(PQexecPrepared(connection_.get(), name.c_str(), static_cast<int>(values.size()), values.data(),
-                         nullptr, nullptr, 0),
-          name);
-  }
-
-  [[noreturn]] void fail(const std::string& problem) const { throw Error(target_ + ": " + problem); }
-
- private:
-  Result check(PGresult* raw, const std::string& what) {
-    Result result(raw);
-    const ExecStatusType status = result ? PQresultStatus(result.get()) : PGRES_FATAL_ERROR;
-    if (status == PGRES_COMMAND_OK || status == PGRES_TUPLES_OK) return result;
-    const char* primary = result ? PQresultErrorField(result.get(), PG_DIAG_MESSAGE_PRIMARY) : nullptr;
-    const char* detail = result ? PQresultErrorField(result.get(), PG_DIAG_MESSAGE_DETAIL) : nullptr;
-    std::string message = primary ? primary : PQerrorMessage(connection_.get());
-    if (detail) message += " (" + std::string(detail) + ")";
-    fail(oneLine(message) + " (in: " + oneLine(what.substr(0, 48)) + (what.size() > 48 ? "...)" : ")"));
-  }
-
-  std::unique_ptr<PGconn, ConnectionDeleter> connection_;
-  std::string target_;
-};
 
 std::string sqlType(AttributeType type) {
   switch (type) {
@@ -236,19 +133,12 @@ class TableWriter {
     connection_.execute("CREATE INDEX " + bare + "_footprint_gix ON " + table_ + " USING GIST (footprint)");
     for (const BuildingAttribute& attribute : buildingAttributes())
       connection_.execute("COMMENT ON COLUMN " + table_ + "." + attribute.name + " IS " +
-                          literal(attribute.description));
+                          sqlLiteral(attribute.description));
     connection_.execute("COMMENT ON COLUMN " + table_ + ".footprint IS " +
-                        literal("footprint, z = ground height"));
-    connection_.execute("COMMENT ON COLUMN " + table_ + ".lod12 IS " + literal("LoD 1.2 solid"));
+                        sqlLiteral("footprint, z = ground height"));
+    connection_.execute("COMMENT ON COLUMN " + table_ + ".lod12 IS " + sqlLiteral("LoD 1.2 solid"));
     connection_.execute("COMMENT ON COLUMN " + table_ + ".lod22 IS " +
-                        literal("LoD 2.2 solid where roof planes were found"));
-  }
-
-  // A SQL string literal.
-  static std::string literal(const std::string& text) {
-    std::string quoted = "'";
-    for (char c : text) quoted += c == '\'' ? std::string("''") : std::string(1, c);
-    return quoted + "'";
+                        sqlLiteral("LoD 2.2 solid where roof planes were found"));
   }
 
   Connection& connection_;
@@ -261,9 +151,7 @@ class TableWriter {
 void writePostgis(const std::string& dsn, const BuildingExportContext& context,
                   const std::string& table) {
   const std::string target = describeTarget(dsn);
-  if (!std::regex_match(table, std::regex("([a-z_][a-z0-9_]{0,62}\\.)?[a-z_][a-z0-9_]{0,62}")))
-    throw Error(target + ": table name \"" + table +
-                "\" is not a lower-case [schema.]name of letters, digits and _");
+  requireTableName(target, table);
   if (context.run_id.empty()) throw Error(target + ": a run id is required (rows are keyed by it)");
   const std::vector<ProjectedBuilding> buildings = projectBuildings(context, target);
 

@@ -48,13 +48,15 @@ void printExportBenchmark(const nlohmann::json& r) {
     std::printf("  %-14s %12.0f points/s  (%llu points of %s, target >= 1 M/s)\n", "query",
                 r["query"]["points_per_second"].get<double>(), r["query"]["points"].get<unsigned long long>(),
                 r["query"]["run"].get<std::string>().c_str());
-  for (const char* stage : {"enu_to_utm", "las", "ply", "pipeline_las", "draco"}) {
+  for (const char* stage : {"enu_to_utm", "las", "laz", "ply", "pipeline_las", "draco"}) {
     const auto& s = r["stages"][stage];
     std::printf("  %-14s %12.0f points/s", stage, s["points_per_second"].get<double>());
     if (s.contains("points")) std::printf("  (first %llu points)", s["points"].get<unsigned long long>());
     if (s.contains("bytes_per_point")) std::printf("  %6.1f bytes/point", s["bytes_per_point"].get<double>());
     if (s.contains("target_points_per_second"))
       std::printf("  (target >= %.0f M/s)", s["target_points_per_second"].get<double>() / 1e6);
+    if (s.contains("read")) std::printf("  read %.0f points/s", s["read"]["points_per_second"].get<double>());
+    if (s.contains("compression_ratio")) std::printf("  %.2fx smaller than LAS", s["compression_ratio"].get<double>());
     std::printf("\n");
   }
   std::printf("  %-14s %12.0f MB before Draco, %.0f MB in all\n", "peak RSS", r["peak_rss_mb_streaming"].get<double>(),
@@ -65,7 +67,7 @@ void setupExportBench(CLI::App& bench) {
   auto options = std::make_shared<ExportBenchmarkOptions>();
   auto run = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  CLI::App* command = bench.add_subcommand("export", "Query and LAS/PLY/Draco writing speed on a large labelled cloud");
+  CLI::App* command = bench.add_subcommand("export", "Query and LAS/LAZ/PLY/Draco writing speed on a large labelled cloud");
   command->add_option("--points", options->points, "Points of the cloud (default 10 M)");
   command->add_option("--chunk", options->chunk_points, "Points per chunk");
   command->add_option("--draco-points", options->draco_points,

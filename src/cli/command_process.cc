@@ -251,7 +251,7 @@ void leadBlocks(const ProcessOptions& o, BlockQueue& queue, BlockWork& work, Sta
   try {
     work.scene = Scene::open(o.scene);
     if (!work.scene->hasDensePoints())  // before the run folder is made
-      throw fileError(o.scene, "has no dense cloud: a survey in blocks labels the scene's dense points (dense.ply or dense.las)");
+      throw fileError(o.scene, "has no dense cloud: a survey in blocks labels the scene's dense points (dense.ply, dense.las or dense.laz)");
     work.run = Run::openOrCreate(o.run, *work.scene, o.seed);
     // The survey's run is the leader's alone; a single block (--block, a scheduler's job) changes
     // only its block's folder, which processBlock holds.

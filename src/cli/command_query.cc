@@ -26,7 +26,7 @@ void setupQuery(CLI::App& app, const GlobalOptions&) {
   CLI::App* command = app.add_subcommand("query", "Label the dense MVS points with class, building id and confidence");
   command->add_option("scene", o->scene, "Scene folder")->required();
   command->add_option("--run", o->run, "Run folder with trained semantic (and instance) fields")->required();
-  command->add_option("--points", o->points, "Another cloud to label (.ply or .las, in the model frame)");
+  command->add_option("--points", o->points, "Another cloud to label (.ply, .las or .laz, in the model frame)");
   command->add_option("--min-building-points", o->cleanup.min_building_points, "Smaller pieces are fragments");
   command->add_option("--cluster-tolerance", o->cleanup.cluster_tolerance, "Metres between points of one building piece");
   command->add_option("--footprints", o->footprints,

@@ -11,6 +11,7 @@
 #include "aerial_lift/exporters/gltf_writer.h"
 #include "aerial_lift/exporters/gpkg_writer.h"
 #include "aerial_lift/exporters/mesh_writers.h"
+#include "aerial_lift/exporters/pgpointcloud_writer.h"
 #include "aerial_lift/exporters/point_export.h"
 #include "aerial_lift/exporters/point_writer_registry.h"
 #include "aerial_lift/exporters/postgis_writer.h"
@@ -35,14 +36,19 @@ std::string lowercase(std::string text) {
   return text;
 }
 
-std::string exportPointsOfRun(const Run& run, const RunFrame& frame, const std::string& format, const fs::path& out,
-                              const Crs& crs) {
+std::string exportPointsOfRun(const Run& run, const RunFrame& frame, const std::string& format,
+                              const ExportRequest& request, const Crs& crs) {
   const fs::path labelled = labelledPointsPath(run);
   if (!fs::exists(labelled)) throw fileError(labelled, "not found: run query first");
   PlyReader points(labelled);
-  const auto writer = makePointWriter(format);
-  const PointExportSummary summary = exportPoints(points, frame.georeference, crs, *writer, out, frame.classes);
-  return std::to_string(summary.points) + " points to " + out.string() + " (" + crs.code() + ")";
+  const bool database = format == "pgpointcloud";
+  const std::string table = request.table.empty() ? "aerial_lift_points" : request.table;
+  const std::unique_ptr<PointWriter> writer =
+      database ? std::make_unique<PgPointCloudWriter>(table, run.name()) : makePointWriter(format);
+  const PointExportSummary summary =
+      exportPoints(points, frame.georeference, crs, *writer, request.out, frame.classes);
+  if (database) return std::to_string(summary.points) + " points to pgPointCloud table " + table;
+  return std::to_string(summary.points) + " points to " + request.out + " (" + crs.code() + ")";
 }
 
 std::string exportBuildingsOfRun(Run& run, const RunFrame& frame, const std::string& format,
@@ -50,8 +56,7 @@ std::string exportBuildingsOfRun(Run& run, const RunFrame& frame, const std::str
   const BuildingInventory inventory = runInventory(run, frame);
   nlohmann::json metrics = nlohmann::json::object();
   if (fs::exists(run.evalPath())) metrics = readJsonFile(run.evalPath());
-  const BuildingExportContext context{inventory, frame.georeference, crs,
-                                      fs::weakly_canonical(run.folder()).filename().string(), metrics, ""};
+  const BuildingExportContext context{inventory, frame.georeference, crs, run.name(), metrics, ""};
   const fs::path out = request.out;
   if (format == "meshes") {
     const std::size_t files = writeBuildingMeshes(out, context);
@@ -70,8 +75,9 @@ std::string exportBuildingsOfRun(Run& run, const RunFrame& frame, const std::str
            std::to_string(tileset.depth) + " levels) to " + out.string();
   }
   if (format == "postgis") {
-    writePostgis(request.out, context, request.table);
-    return std::to_string(inventory.buildings.size()) + " buildings to PostGIS table " + request.table;
+    const std::string table = request.table.empty() ? "aerial_lift_buildings" : request.table;
+    writePostgis(request.out, context, table);
+    return std::to_string(inventory.buildings.size()) + " buildings to PostGIS table " + table;
   }
   return std::to_string(inventory.buildings.size()) + " buildings to " + out.string();
 }
@@ -80,6 +86,7 @@ std::string exportBuildingsOfRun(Run& run, const RunFrame& frame, const std::str
 
 std::vector<std::string> exportFormats() {
   std::vector<std::string> formats = pointWriterFormats();
+  formats.push_back("pgpointcloud");
   formats.insert(formats.end(), kBuildingFormats.begin(), kBuildingFormats.end());
   formats.push_back("viewer");
   return formats;
@@ -92,8 +99,8 @@ std::string exportRun(Run& run, const RunFrame& frame, const ExportRequest& requ
     throw Error("the scene was placed without GPS (its scale is unknown): it exports in local ENU model units only, "
                 "not in " + crs.code());
   const auto points = pointWriterFormats();
-  if (std::find(points.begin(), points.end(), format) != points.end())
-    return exportPointsOfRun(run, frame, format, request.out, crs);
+  if (std::find(points.begin(), points.end(), format) != points.end() || format == "pgpointcloud")
+    return exportPointsOfRun(run, frame, format, request, crs);
   if (request.building && format != "gltf") throw Error("--building applies to --format gltf only");
   if (std::find(kBuildingFormats.begin(), kBuildingFormats.end(), format) != kBuildingFormats.end())
     return exportBuildingsOfRun(run, frame, format, request, crs);

@@ -1,7 +1,7 @@
 #pragma once
 // One export of a run (DESIGN.md §5), shared by the export and demo commands: the labelled points
-// (las, ply, draco), the building meshes, the building inventory's GIS feeds, glTF and 3D Tiles, or the
-// web viewer.
+// (las, laz, copc, ply, draco, pgpointcloud), the building meshes, the building inventory's GIS
+// feeds, glTF and 3D Tiles, or the web viewer.
 
 #include <cstdint>
 #include <optional>
@@ -17,9 +17,9 @@ namespace aerial_lift::cli {
 
 struct ExportRequest {
   std::string format;  // one of exportFormats()
-  std::string out;     // file or folder (meshes); for postgis the connection string (libpq DSN)
+  std::string out;     // file or folder (meshes); for postgis and pgpointcloud the libpq DSN
   std::string crs;     // "", "utm", "enu", "EPSG:n" or "EPSG:h+v" (Georeference::resolveCrs)
-  std::string table = "aerial_lift_buildings";  // postgis
+  std::string table;  // postgis (default aerial_lift_buildings), pgpointcloud (aerial_lift_points)
   std::optional<std::uint32_t> building = std::nullopt;  // gltf: this building only
 };
 

@@ -27,13 +27,12 @@ ViewerSummary writeRunViewer(Run& run, const RunFrame& frame, const fs::path& fo
   const fs::path labelled = labelledPointsPath(run);
   if (!fs::exists(labelled)) throw fileError(labelled, "not found: run query first");
   const BuildingInventory inventory = runInventory(run, frame);
-  const std::string name = fs::weakly_canonical(run.folder()).filename().string();
-  const BuildingExportContext context{inventory, frame.georeference, crs, name, nlohmann::json::object(), ""};
+  const BuildingExportContext context{inventory, frame.georeference, crs, run.name(), nlohmann::json::object(), ""};
   ViewerInput input;
   input.open_points = [labelled] { return std::make_unique<PlyReader>(labelled); };
   input.buildings = &context;
   input.classes = &frame.classes;
-  input.title = name;
+  input.title = run.name();
   if (run.hasScene()) {
     const Scene scene = Scene::open(run.sceneFolder(), {false});
     input.cameras = surveyCameras(scene);

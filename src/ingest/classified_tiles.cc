@@ -95,10 +95,9 @@ TileRead readTile(const fs::path& path) {
   if (!fs::exists(path)) throw fileError(path, "not found");
   const std::string extension = lowercaseExtension(path);
   TileRead read;
-  if (extension == ".las") read = readLas(path);
+  if (extension == ".las" || extension == ".laz") read = readLas(path);
   else if (extension == ".ply") read = readPly(path);
-  else if (extension == ".laz") throw fileError(path, "LAZ is not readable yet: decompress it to LAS first");
-  else throw fileError(path, "is neither .las nor .ply");
+  else throw fileError(path, "is neither .las, .laz nor .ply");
   if (read.points.empty()) throw fileError(path, "holds no points");
   read.tile.path = path;
   read.tile.points = read.points.size();

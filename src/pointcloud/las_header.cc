@@ -33,7 +33,8 @@ void decodeBase(const std::uint8_t* b, LasHeader& h) {
   h.header_size = loadLe<std::uint16_t>(b + 94);
   h.point_data_offset = loadLe<std::uint32_t>(b + 96);
   h.vlr_count = loadLe<std::uint32_t>(b + 100);
-  h.point_format = b[104];
+  h.point_format = b[104] & static_cast<std::uint8_t>(~kLasCompressionBits);
+  h.laz_compressed = (b[104] & kLasCompressionBits) != 0;
   h.point_record_length = loadLe<std::uint16_t>(b + 105);
   h.legacy_point_count = loadLe<std::uint32_t>(b + 107);
   for (int r = 0; r < 5; ++r) h.legacy_points_by_return[r] = loadLe<std::uint32_t>(b + 111 + 4 * r);
@@ -79,9 +80,6 @@ void checkVersionAndSizes(const BinaryReader& reader, const LasHeader& h) {
 }
 
 void checkPointFormat(const BinaryReader& reader, const LasHeader& h) {
-  if (h.point_format & kLasCompressionBits)
-    throw reader.error("LAZ-compressed point data is not supported (point format byte " +
-                       std::to_string(h.point_format) + ")");
   if (h.point_format > 10)
     throw reader.error("unknown point data record format " + std::to_string(h.point_format) +
                        " (0-10)");
@@ -117,6 +115,13 @@ void checkCountsAndExtents(const BinaryReader& reader, const LasHeader& h) {
   }
   const std::uint64_t available = data_end - h.point_data_offset;
   const std::uint64_t count = h.pointCount();
+  if (h.laz_compressed) {
+    // The chunk table, checked by the LAZ reader, says where the compressed points lie.
+    if (count > 0 && available < sizeof(std::int64_t))
+      throw reader.error("truncated: no room for the LAZ chunk table offset after byte " +
+                         std::to_string(h.point_data_offset));
+    return;
+  }
   if (count > available / h.point_record_length)
     throw reader.error("truncated: the header announces " + std::to_string(count) + " points of " +
                        std::to_string(h.point_record_length) + " bytes but the file holds " +
@@ -209,7 +214,7 @@ std::vector<std::uint8_t> encodeLasHeader(const LasHeader& h) {
   storeLe(b + 94, h.header_size);
   storeLe(b + 96, h.point_data_offset);
   storeLe(b + 100, h.vlr_count);
-  b[104] = h.point_format;
+  b[104] = static_cast<std::uint8_t>(h.point_format | (h.laz_compressed ? 0x80 : 0));
   storeLe(b + 105, h.point_record_length);
   storeLe(b + 107, h.legacy_point_count);
   for (int r = 0; r < 5; ++r) storeLe(b + 111 + 4 * r, h.legacy_points_by_return[r]);

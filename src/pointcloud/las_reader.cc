@@ -1,9 +1,11 @@
 // LAS 1.0-1.4 reader (ASPRS LAS 1.4 R15 specification), written by hand: Debian 12 packages no LAS
-// library (no PDAL, libLAS or LASzip). Uncompressed point data only (no LAZ).
+// library (no PDAL, libLAS or LASzip). LAZ point data goes through LazRecordReader.
 #include "aerial_lift/pointcloud/las_reader.h"
 
 #include <algorithm>
 #include <cctype>
+
+#include "aerial_lift/pointcloud/laz/laz_record_reader.h"
 
 namespace aerial_lift {
 namespace {
@@ -15,8 +17,10 @@ constexpr std::uint16_t kGeoKeyDirectoryRecord = 34735;
 constexpr std::uint16_t kGeoDoubleParamsRecord = 34736;
 constexpr std::uint16_t kGeoAsciiParamsRecord = 34737;
 constexpr std::uint16_t kExtraBytesRecord = 4;
-// Records are read from the file in blocks of this many (a few MiB).
+// Records are read from the file in blocks of this many (a few MiB); LAZ in blocks of several
+// chunks, which are decompressed side by side.
 constexpr std::size_t kBlockRecords = 65536;
+constexpr std::size_t kLazBlockRecords = 8 * 50000;
 
 std::string textOf(const std::vector<std::uint8_t>& payload) {
   const auto end = std::find(payload.begin(), payload.end(), std::uint8_t{0});
@@ -83,7 +87,10 @@ LasReader::LasReader(std::filesystem::path path) : reader_(std::move(path)) {
   readVlrs();
   readEvlrs();
   interpretVlrs();
+  if (header_.laz_compressed) laz_ = std::make_unique<LazRecordReader>(reader_, header_, vlrs_);
 }
+
+LasReader::~LasReader() = default;
 
 void LasReader::readVlrs() {
   reader_.seek(header_.header_size);
@@ -150,14 +157,20 @@ double LasReader::extraBytesValue(const LasPointRecord& record, const std::strin
   }
 }
 
+std::size_t LasReader::blockRecords() const { return laz_ ? kLazBlockRecords : kBlockRecords; }
+
 std::size_t LasReader::readBlock(std::size_t max) {
   const std::uint64_t left = count() - next_point_;
   const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(max, left));
   if (n == 0) return 0;
   const std::size_t length = header_.point_record_length;
   buffer_.resize(n * length);
-  reader_.seek(header_.point_data_offset + next_point_ * length);
-  reader_.readBytes(buffer_.data(), buffer_.size(), "point records");
+  if (laz_) {
+    laz_->read(next_point_, n, buffer_.data());
+  } else {
+    reader_.seek(header_.point_data_offset + next_point_ * length);
+    reader_.readBytes(buffer_.data(), buffer_.size(), "point records");
+  }
   next_point_ += n;
   return n;
 }
@@ -213,12 +226,18 @@ bool LasReader::readRecords(std::size_t max_records, std::vector<LasPointRecord>
   records.resize(startChunk(max_records));
   const std::size_t length = header_.point_record_length;
   for (std::size_t done = 0; done < records.size();) {
-    const std::size_t n = readBlock(std::min(kBlockRecords, records.size() - done));
+    const std::size_t n = readBlock(std::min(blockRecords(), records.size() - done));
     for (std::size_t i = 0; i < n; ++i)
       decodeRecord(buffer_.data() + i * length, records[done + i]);
     done += n;
   }
   return !records.empty();
+}
+
+bool LasReader::readRawRecords(std::size_t max_records, std::vector<std::uint8_t>& records) {
+  const std::size_t n = readBlock(startChunk(max_records));
+  records.assign(buffer_.begin(), buffer_.begin() + n * header_.point_record_length);
+  return n > 0;
 }
 
 bool LasReader::colorsAreSixteenBit() {
@@ -228,7 +247,7 @@ bool LasReader::colorsAreSixteenBit() {
   bool sixteen = false;
   const std::size_t length = header_.point_record_length;
   while (!sixteen) {
-    const std::size_t n = readBlock(kBlockRecords);
+    const std::size_t n = readBlock(blockRecords());
     if (n == 0) break;
     for (std::size_t i = 0; i < n && !sixteen; ++i)
       for (int c = 0; c < 3; ++c)
@@ -254,7 +273,7 @@ bool LasReader::readPoints(std::size_t max_points, PointChunk& chunk, std::vecto
   if (classifications) classifications->resize(total);
   const std::size_t length = header_.point_record_length;
   for (std::size_t done = 0; done < total;) {
-    const std::size_t n = readBlock(std::min(kBlockRecords, total - done));
+    const std::size_t n = readBlock(std::min(blockRecords(), total - done));
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint8_t* b = buffer_.data() + i * length;
       for (int a = 0; a < 3; ++a)

@@ -63,8 +63,9 @@ class EnuPointSource : public PointSource {
 
 std::unique_ptr<PointSource> openModelFrameCloud(const fs::path& path) {
   if (path.extension() == ".ply") return std::make_unique<PlyReader>(path);
-  if (path.extension() == ".las") return std::make_unique<LasReader>(path);
-  throw fileError(path, "unsupported point cloud format (expected .ply or .las)");
+  if (path.extension() == ".las" || path.extension() == ".laz")
+    return std::make_unique<LasReader>(path);
+  throw fileError(path, "unsupported point cloud format (expected .ply, .las or .laz)");
 }
 
 }  // namespace
@@ -137,7 +138,7 @@ void Scene::findViewFiles(const SceneOpenOptions& options) {
   if (without_depth > 0 && inventory_.depth_maps > 0)
     inventory_.notes.push_back(std::to_string(without_depth) + " of " + std::to_string(views_.size()) +
                                " views have no MVS depth map");
-  inventory_.dense_path = firstExisting({root_ / "dense.ply", root_ / "dense.las"});
+  inventory_.dense_path = firstExisting({root_ / "dense.ply", root_ / "dense.las", root_ / "dense.laz"});
   if (!inventory_.dense_path.empty()) inventory_.dense_points = openModelFrameCloud(inventory_.dense_path)->count();
 }
 
@@ -178,7 +179,7 @@ double Scene::metresPerModelUnit() const { return georeference_->modelToEnuTrans
 
 std::unique_ptr<PointSource> Scene::openDensePoints() const {
   if (inventory_.dense_path.empty())
-    throw fileError(root_, "the scene has no dense point cloud (dense.ply or dense.las)");
+    throw fileError(root_, "the scene has no dense point cloud (dense.ply, dense.las or dense.laz)");
   return openPointFile(inventory_.dense_path);
 }
 

@@ -66,8 +66,13 @@ TEST(BenchExport, StreamsTheCityThroughEveryWriterAndLeavesNoFiles) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const nlohmann::json r = nlohmann::json::parse(result.out);
   EXPECT_EQ(r["points"], 20000);
-  for (const char* stage : {"enu_to_utm", "las", "ply", "pipeline_las", "draco"})
+  for (const char* stage : {"enu_to_utm", "las", "laz", "ply", "pipeline_las", "draco"})
     EXPECT_GT(r["stages"][stage]["points_per_second"].get<double>(), 0.0) << stage;
+  for (const char* stage : {"las", "laz"}) EXPECT_EQ(r["stages"][stage]["read"]["points_per_second"] > 0, true) << stage;
+  // LAZ: smaller than the LAS file by the ratio it reports.
+  const double ratio = r["stages"]["laz"]["compression_ratio"].get<double>();
+  EXPECT_GT(ratio, 1.5);
+  EXPECT_NEAR(r["stages"]["las"]["bytes"].get<double>() / r["stages"]["laz"]["bytes"].get<double>(), ratio, 1e-9);
   // LAS 1.4 format 7 with the two extra bytes fields: 36 + 5 bytes a point, and the header and VLRs.
   const auto las_bytes = r["stages"]["las"]["bytes"].get<std::uint64_t>();
   EXPECT_GT(las_bytes, 41u * 20000u);

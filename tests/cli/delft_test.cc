@@ -157,6 +157,21 @@ TEST(DelftLidar, OneBuildingPerOfficialFootprintWithItsIdOutlineAndHeights) {
   }
 }
 
+// The national LiDAR as it is delivered, LAZ: the same buildings as from its LAS twin.
+TEST(DelftLidar, TheLazTileGivesTheInventoryOfItsLasTwin) {
+  testing::TempDir dir;
+  const std::string laz = (kDelft / "ahn3_delft_east.laz").string();
+  for (const auto& [tile, run] : {std::pair{kTile, dir / "from_las"}, std::pair{laz, dir / "from_laz"}}) {
+    const auto result = analyse({"--points", tile, "--crs", "EPSG:7415", "--footprints", kFootprints, "--footprint-id",
+                                 "identificatiebagpnd", "--out", run.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+  }
+  const nlohmann::json from_las = readJsonFile(dir / "from_las" / "buildings" / "inventory.json");
+  const nlohmann::json from_laz = readJsonFile(dir / "from_laz" / "buildings" / "inventory.json");
+  ASSERT_GE(from_las["buildings"].size(), 20u);
+  EXPECT_EQ(from_laz["buildings"], from_las["buildings"]);
+}
+
 TEST(DelftLidar, EveryExportRecordsTheNationalCrs) {
   testing::TempDir dir;
   const fs::path run = dir / "run";

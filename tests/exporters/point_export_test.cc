@@ -144,7 +144,7 @@ TEST(ExportPoints, EveryFormatOfTheRegistry) {
   const ClassTable classes = ClassTable::defaults();
   const Georeference georeference = testing::shenzhenGeoreference();
   const PointChunk enu = testing::labelledEnuPoints(700);
-  EXPECT_EQ(pointWriterFormats(), (std::vector<std::string>{"las", "ply", "draco"}));
+  EXPECT_EQ(pointWriterFormats(), (std::vector<std::string>{"las", "laz", "copc", "ply", "draco"}));
   for (const std::string& format : pointWriterFormats()) {
     SCOPED_TRACE(format);
     MemoryPointSource source(enu);
@@ -156,13 +156,15 @@ TEST(ExportPoints, EveryFormatOfTheRegistry) {
     ASSERT_TRUE(std::filesystem::is_regular_file(path));
   }
   EXPECT_EQ(LasReader(dir / "points.las").count(), 700u);
+  EXPECT_EQ(LasReader(dir / "points.laz").count(), 700u);
+  EXPECT_EQ(LasReader(dir / "points.copc").count(), 700u);
   EXPECT_EQ(PlyReader(dir / "points.ply").count(), 700u);
   const nlohmann::json draco = testing::dracoJsCheck(dir / "points.draco");
   EXPECT_EQ(draco["numPoints"], 700);
   EXPECT_EQ(draco["metadata"]["crs"]["string"], "EPSG:32649");
   EXPECT_NE(dynamic_cast<LasWriter*>(makePointWriter("LAS").get()), nullptr);
-  EXPECT_EQ(errorOf([] { makePointWriter("laz"); }),
-            "unsupported point format \"laz\": supported are las, ply, draco");
+  EXPECT_EQ(errorOf([] { makePointWriter("e57"); }),
+            "unsupported point format \"e57\": supported are las, laz, copc, ply, draco");
 }
 
 // Streaming is invisible in the files: a cloud exported in chunks of 37 points (every chunk
@@ -208,6 +210,8 @@ TEST(ExportPoints, AnEmptySourceGivesEmptyFiles) {
     EXPECT_TRUE(summary.bounds.isEmpty());
   }
   EXPECT_EQ(LasReader(dir / "empty.las").count(), 0u);
+  EXPECT_EQ(LasReader(dir / "empty.laz").count(), 0u);
+  EXPECT_EQ(LasReader(dir / "empty.copc").count(), 0u);
   EXPECT_EQ(PlyReader(dir / "empty.ply").count(), 0u);
   const nlohmann::json draco = testing::dracoJsCheck(dir / "empty.draco");
   EXPECT_EQ(draco["numPoints"], 0);

@@ -112,7 +112,7 @@ TEST(ClassifiedTiles, BadInputIsAOneLineErrorNamingTheFile) {
     std::ofstream(dir / "b.ply") << "ply\nformat ascii 1.0\ncomment crs EPSG:32631\nelement vertex 1\nproperty float x\n"
                                     "property float y\nproperty float z\nproperty uchar classification\nend_header\n600000 5700000 1 2\n";
   }
-  EXPECT_NE(errorOf({dir / "points.xyz"}, "EPSG:7415").find("is neither .las nor .ply"), std::string::npos);
+  EXPECT_NE(errorOf({dir / "points.xyz"}, "EPSG:7415").find("is neither .las, .laz nor .ply"), std::string::npos);
   EXPECT_NE(errorOf({dir / "plain.ply"}, "EPSG:7415").find("plain.ply: has no classification property"), std::string::npos);
   EXPECT_NE(errorOf({dir / "a.ply", dir / "b.ply"}, "").find("b.ply: is in EPSG:32631, the first tile in EPSG:28992"),
             std::string::npos);

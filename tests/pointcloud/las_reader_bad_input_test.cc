@@ -109,7 +109,7 @@ TEST_F(LasReaderBadInput, VersionHeaderSizeAndFormat) {
   expectOneLineError(damaged("simple.las", [](Bytes& b) { b[104] = 11; }),
                      "unknown point data record format 11");
   expectOneLineError(damaged("simple.las", [](Bytes& b) { b[104] = 3 | 0x80; }),
-                     "LAZ-compressed point data is not supported");
+                     "the LAZ compression bit is set but there is no \"laszip encoded\" VLR");
   expectOneLineError(damaged("simple.las", [](Bytes& b) { b[104] = 7; }),
                      "point data record format 7 needs LAS 1.4, the file is LAS 1.2");
   expectOneLineError(damaged("simple.las", [](Bytes& b) { patch<std::uint16_t>(b, 105, 28); }),

@@ -42,6 +42,8 @@ class Run {
   static Run open(const std::filesystem::path& folder);
 
   const std::filesystem::path& folder() const { return folder_; }
+  // The run's name: its folder's (canonical) name, the key of its rows in databases.
+  std::string name() const { return std::filesystem::weakly_canonical(folder_).filename().string(); }
   bool hasScene() const { return json_.contains("scene"); }
   // Error naming run.json for a run from point files.
   std::filesystem::path sceneFolder() const;

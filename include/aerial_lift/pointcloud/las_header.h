@@ -28,7 +28,10 @@ struct LasHeader {
   std::uint16_t header_size = kLasHeaderSize14;
   std::uint32_t point_data_offset = 0;
   std::uint32_t vlr_count = 0;
-  std::uint8_t point_format = 0;
+  std::uint8_t point_format = 0;  // 0-10, without LAZ's compression bits
+  // LAZ: the point format byte's compression bit is set (LASzip writes bit 7) and the point data
+  // is LAZ chunks ("laszip encoded" VLR) instead of records.
+  bool laz_compressed = false;
   std::uint16_t point_record_length = 0;
   std::uint32_t legacy_point_count = 0;
   std::array<std::uint32_t, 5> legacy_points_by_return{};
@@ -61,13 +64,15 @@ struct LasVlr {
 
 // Reads the header from the start of `reader` and checks it against the file: signature, version,
 // header size, offset to point data, point format and record length, the legacy and 64-bit point
-// counts, and that the point records (and EVLRs) fit in the file. Leaves `reader` after the header.
+// counts, and that the point records (and EVLRs) fit in the file (for LAZ, where the records are
+// compressed: that the point data starts before its end). Leaves `reader` after the header.
 LasHeader readLasHeader(BinaryReader& reader);
 
 // Reads the VLR that starts at the reader's offset (its payload must end by `end`) or the EVLR.
 LasVlr readLasVlr(BinaryReader& reader, bool extended, std::uint64_t end, const std::string& which);
 
-// The header as `header_size` bytes, in the layout of its version (1.0-1.2, 1.3 or 1.4).
+// The header as `header_size` bytes, in the layout of its version (1.0-1.2, 1.3 or 1.4); the
+// compression bit set for laz_compressed.
 std::vector<std::uint8_t> encodeLasHeader(const LasHeader& header);
 // A VLR (54-byte header, payload of at most 65535 bytes) or an EVLR (60-byte header).
 std::vector<std::uint8_t> encodeLasVlr(const LasVlr& vlr);

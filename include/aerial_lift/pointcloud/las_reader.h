@@ -1,11 +1,13 @@
 #pragma once
-// Reads LAS 1.0-1.4 files (formats 0-10, uncompressed) chunk by chunk: header, (E)VLRs, CRS, Extra
-// Bytes, every record field. Hand-written: Debian 12 has no LAS library (no PDAL, libLAS, LASzip).
+// Reads LAS 1.0-1.4 files (formats 0-10) and LAZ files (formats 0-3 and 6-8) chunk by chunk:
+// header, (E)VLRs, CRS, Extra Bytes, every record field. Hand-written: Debian 12 has no LAS or LAZ
+// library (no PDAL, libLAS, LASzip, laz-perf).
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,10 +54,13 @@ struct LasCrs {
   int epsg = 0;
 };
 
+class LazRecordReader;
+
 class LasReader : public PointSource {
  public:
   // Opens and validates the file (header, VLRs, EVLRs, point data extent); Error "path: problem".
   explicit LasReader(std::filesystem::path path);
+  ~LasReader() override;
 
   const std::filesystem::path& path() const { return reader_.path(); }
   const LasHeader& header() const { return header_; }
@@ -65,6 +70,8 @@ class LasReader : public PointSource {
   // The first (E)VLR with this user id and record id, or nullptr.
   const LasVlr* findVlr(const std::string& user_id, std::uint16_t record_id) const;
   const LasCrs& crs() const { return crs_; }
+  // The LAZ decompressor of a compressed file (its parameters, chunks); nullptr for LAS.
+  const LazRecordReader* laz() const { return laz_.get(); }
   const std::vector<LasExtraBytesField>& extraBytes() const { return extra_bytes_; }
   // Error "path: no extra bytes field \"name\"" when absent.
   const LasExtraBytesField& extraBytesField(const std::string& name) const;
@@ -75,6 +82,9 @@ class LasReader : public PointSource {
   // Replaces `records` with up to `max_records` next records; false once none are left.
   // readRecords() and read() advance the same position in the file.
   bool readRecords(std::size_t max_records, std::vector<LasPointRecord>& records);
+  // The same position's next records as stored in a LAS file (header().point_record_length bytes
+  // each; a LAZ file's decompressed).
+  bool readRawRecords(std::size_t max_records, std::vector<std::uint8_t>& records);
 
   // PointSource: positions and colours. Colours go from 16 to 8 bits by a rule for the whole file:
   // if any channel of any point exceeds 255 (checked by one pass over the points before the first
@@ -94,6 +104,8 @@ class LasReader : public PointSource {
   void interpretVlrs();
   // The size of the next chunk of at most `max` points (Error for max = 0).
   std::size_t startChunk(std::size_t max) const;
+  // The records of one block read.
+  std::size_t blockRecords() const;
   // Reads up to `max` next records into buffer_; returns how many.
   std::size_t readBlock(std::size_t max);
   void decodeRecord(const std::uint8_t* bytes, LasPointRecord& record) const;
@@ -109,6 +121,7 @@ class LasReader : public PointSource {
   std::uint64_t next_point_ = 0;
   std::vector<std::uint8_t> buffer_;
   std::optional<bool> sixteen_bit_colors_;
+  std::unique_ptr<LazRecordReader> laz_;
 };
 
 }  // namespace aerial_lift

@@ -1,7 +1,7 @@
 #pragma once
 // `aerial_lift bench export`: a synthetic labelled city cloud streamed chunk by chunk (never held
-// whole), converted ENU → UTM and written as LAS, PLY and Draco; points/s of each stage, file sizes
-// and peak memory.
+// whole), converted ENU → UTM and written as LAS, LAZ, PLY and Draco; points/s of each stage (and
+// of reading LAS and LAZ back), file sizes, LAZ's compression ratio and peak memory.
 
 #include <cstddef>
 #include <cstdint>
@@ -23,8 +23,10 @@ struct ExportBenchmarkOptions {
 // The cloud: about 1 km² of a city around 22.5431 N 113.9366 E (UTM zone 49N) in ENU metres —
 // gently rolling ground, blocks of box buildings (roofs and walls, one building id each), tree
 // crowns, cars and some unlabelled clutter, with class colours and confidences — drawn chunk by
-// chunk, the same points in every pass. Stages: enu_to_utm (CrsTransform, all threads), las and ply
-// (one pass: each chunk converted, then written by both), pipeline_las (a second pass through
+// chunk, the same points in every pass, each chunk in Z-order over 1 m cells as a survey's points
+// come in spatial runs. Stages: enu_to_utm (CrsTransform, all threads), las, laz and ply (one
+// pass: each chunk converted, then written by each; las and laz also read back whole, raw records,
+// and laz's compression ratio against las), pipeline_las (a second pass through
 // exportPoints, conversion and LAS writing together, as `export` runs), draco (last, over the first
 // draco_points points, so that its whole-cloud memory shows apart). Drawing the points is timed
 // apart (generate_points_per_second). The JSON holds per stage seconds, points_per_second, and for

@@ -1,6 +1,8 @@
 #pragma once
 // Writes a point set as LAS 1.4 point format 7 with CRS, Extra Bytes and Classification Lookup
-// (DESIGN.md §5). Hand-written: Debian 12 has no LAS library (no PDAL, libLAS, LASzip).
+// (DESIGN.md §5), or the same as LAZ (LASzip-compatible, chunks of 50 000 points) or as COPC (LAZ
+// in octree nodes; the points are held until commit() to build the octree). Hand-written: Debian
+// 12 has no LAS, LAZ or COPC library (no PDAL, libLAS, LASzip).
 
 #include <array>
 #include <cstdint>
@@ -15,6 +17,7 @@
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/exporters/point_writer.h"
 #include "aerial_lift/pointcloud/las_header.h"
+#include "aerial_lift/pointcloud/laz/laz_record_writer.h"
 
 namespace aerial_lift {
 
@@ -28,6 +31,10 @@ namespace aerial_lift {
 class LasWriter : public PointWriter {
  public:
   static constexpr double kScale = 0.001;
+  static constexpr std::uint32_t kLazChunkSize = 50000;
+
+  enum class Compression { None, Laz, Copc };
+  explicit LasWriter(Compression compression = Compression::None) : compression_(compression) {}
 
   void open(const std::filesystem::path& path, const PointSetDescription& description) override;
   void write(const PointChunk& chunk) override;
@@ -42,8 +49,11 @@ class LasWriter : public PointWriter {
   std::vector<std::uint8_t> classificationLookup() const;
   Error error(const std::string& problem) const;
 
+  Compression compression_;
   std::filesystem::path path_;
   std::unique_ptr<AtomicFile> file_;
+  std::unique_ptr<LazRecordWriter> laz_;  // while a LAZ file is open
+  std::vector<std::uint8_t> copc_records_;  // every record of a COPC file, until commit()
   LasHeader header_;
   bool labels_ = false;
   bool colors_ = false;

@@ -9,7 +9,8 @@
 
 namespace aerial_lift {
 
-// "las" (LasWriter), "ply" (PlyWriter) or "draco" (DracoWriter), case-insensitive. Anything else
+// "las", "laz", "copc" (LasWriter: uncompressed, LAZ, COPC), "ply" (PlyWriter) or "draco" (DracoWriter),
+// case-insensitive. Anything else
 // throws an Error naming the request and the supported formats.
 std::unique_ptr<PointWriter> makePointWriter(const std::string& format);
 
