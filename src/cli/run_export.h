@@ -19,7 +19,7 @@ struct ExportRequest {
   std::string format;  // one of exportFormats()
   std::string out;     // file or folder (meshes); for postgis and pgpointcloud the libpq DSN
   std::string crs;     // "", "utm", "enu", "EPSG:n" or "EPSG:h+v" (Georeference::resolveCrs)
-  std::string table;  // postgis (default aerial_lift_buildings), pgpointcloud (aerial_lift_points)
+  std::string table{};  // postgis (default aerial_lift_buildings), pgpointcloud (aerial_lift_points)
   std::optional<std::uint32_t> building = std::nullopt;  // gltf: this building only
 };
 
