@@ -68,13 +68,13 @@ std::string schemaXml(const Eigen::Vector3d& offset) {
 
 }  // namespace
 
-PgPointCloudWriter::PgPointCloudWriter(std::string table, std::string run_id)
-    : table_(std::move(table)), run_id_(std::move(run_id)) {}
+PgPointCloudWriter::PgPointCloudWriter(std::string dsn, std::string table, std::string run_id)
+    : dsn_(std::move(dsn)), target_(describeTarget(dsn_)), table_(std::move(table)), run_id_(std::move(run_id)) {}
 
 PgPointCloudWriter::~PgPointCloudWriter() = default;
 
-void PgPointCloudWriter::open(const std::filesystem::path& dsn, const PointSetDescription& description) {
-  const std::string target = describeTarget(dsn.string());
+void PgPointCloudWriter::open(const std::filesystem::path&, const PointSetDescription& description) {
+  const std::string& target = target_;
   requireTableName(target, table_);
   if (run_id_.empty()) throw Error(target + ": a run id is required (patches are keyed by it)");
   if (description.has_labels && !description.classes)
@@ -92,7 +92,7 @@ void PgPointCloudWriter::open(const std::filesystem::path& dsn, const PointSetDe
   cells_.clear();
   written_ = 0;
 
-  connection_ = std::make_unique<Connection>(dsn.string(), target);
+  connection_ = std::make_unique<Connection>(dsn_, target);
   const Result extension = connection_->execute("SELECT 1 FROM pg_extension WHERE extname = 'pointcloud'");
   if (PQntuples(extension.get()) == 0)
     connection_->fail("the pointcloud extension is not installed in this database (CREATE EXTENSION "

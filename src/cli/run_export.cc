@@ -41,13 +41,15 @@ std::string exportPointsOfRun(const Run& run, const RunFrame& frame, const std::
   const fs::path labelled = labelledPointsPath(run);
   if (!fs::exists(labelled)) throw fileError(labelled, "not found: run query first");
   PlyReader points(labelled);
-  const bool database = format == "pgpointcloud";
-  const std::string table = request.table.empty() ? "aerial_lift_points" : request.table;
-  const std::unique_ptr<PointWriter> writer =
-      database ? std::make_unique<PgPointCloudWriter>(table, run.name()) : makePointWriter(format);
-  const PointExportSummary summary =
-      exportPoints(points, frame.georeference, crs, *writer, request.out, frame.classes);
-  if (database) return std::to_string(summary.points) + " points to pgPointCloud table " + table;
+  if (format == "pgpointcloud") {
+    const std::string table = request.table.empty() ? "aerial_lift_points" : request.table;
+    PgPointCloudWriter writer(request.out, table, run.name());
+    const PointExportSummary summary =
+        exportPoints(points, frame.georeference, crs, writer, writer.target(), frame.classes);
+    return std::to_string(summary.points) + " points to pgPointCloud table " + table;
+  }
+  const std::unique_ptr<PointWriter> writer = makePointWriter(format);
+  const PointExportSummary summary = exportPoints(points, frame.georeference, crs, *writer, request.out, frame.classes);
   return std::to_string(summary.points) + " points to " + request.out + " (" + crs.code() + ")";
 }
 

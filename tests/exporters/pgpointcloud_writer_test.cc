@@ -42,10 +42,10 @@ class PgPointCloud : public ::testing::Test {
   static void feed(const PointChunk& points, const std::string& run, const std::string& dsn) {
     const Georeference georeference = testing::shenzhenGeoreference();
     MemoryPointSource source(points);
-    PgPointCloudWriter writer("aerial_lift_points", run);
+    PgPointCloudWriter writer(dsn, "aerial_lift_points", run);
     PointExportOptions options;
     options.chunk_points = 3000;
-    exportPoints(source, georeference, utmCrs(49, true), writer, dsn, ClassTable::defaults(), options);
+    exportPoints(source, georeference, utmCrs(49, true), writer, writer.target(), ClassTable::defaults(), options);
   }
 
   static testing::PostgresServer* server_;
@@ -112,15 +112,24 @@ TEST_F(PgPointCloud, WithoutTheExtensionOrUncommittedNothingChanges) {
     message = e.what();
   }
   EXPECT_NE(message.find("the pointcloud extension is not installed"), std::string::npos) << message;
+  // Named without its password.
+  std::string with_password;
+  try {
+    feed(testing::labelledEnuPoints(100), "run-c", server_->dsn("plain") + " password=s3cret");
+  } catch (const Error& e) {
+    with_password = e.what();
+  }
+  EXPECT_NE(with_password.find("dbname=plain"), std::string::npos) << with_password;
+  EXPECT_EQ(with_password.find("s3cret"), std::string::npos) << with_password;
   EXPECT_EQ(message.find('\n'), std::string::npos);
   EXPECT_EQ(server_->query("SELECT to_regclass('aerial_lift_points') IS NULL", "plain"), "t\n");
 
   {
-    PgPointCloudWriter writer("abandoned_points", "run-abandoned");
+    PgPointCloudWriter writer(server_->dsn(), "abandoned_points", "run-abandoned");
     const ClassTable classes = ClassTable::defaults();
     const PointSetDescription description =
         testing::describePoints(testing::labelledEnuPoints(10), utmCrs(49, true), classes);
-    writer.open(server_->dsn(), description);
+    writer.open(writer.target(), description);
     writer.write(testing::labelledEnuPoints(10));
     EXPECT_EQ(server_->query("SELECT to_regclass('abandoned_points') IS NULL"), "t\n") << "not before commit()";
   }  // destroyed before commit(): rolled back, the table's creation with it

@@ -122,6 +122,23 @@ TEST(LazReader, OurFilesOfEveryFormatDecodeWithLazPerfAndWithUs) {
   }
 }
 
+// A writer that could not seek back leaves -1 as the table's offset and puts the offset in the
+// file's last 8 bytes (LASzip's convention).
+TEST(LazReader, TheChunkTableOffsetCanComeAtTheEndOfTheFile) {
+  testing::TempDir dir;
+  Bytes bytes = testing::readBytes(ahn3(".laz"));
+  const std::uint32_t points_at = 329;
+  std::int64_t offset;
+  std::memcpy(&offset, bytes.data() + points_at, 8);
+  testing::patch<std::int64_t>(bytes, points_at, -1);
+  bytes.resize(bytes.size() + 8);
+  testing::patch<std::int64_t>(bytes, bytes.size() - 8, offset);
+  testing::writeBytes(dir / "streamed.laz", bytes);
+  LasReader streamed(dir / "streamed.laz");
+  LasReader las(ahn3(".las"));
+  EXPECT_EQ(allRawRecords(streamed), allRawRecords(las));
+}
+
 std::string errorOf(const std::filesystem::path& path) {
   try {
     LasReader reader(path);

@@ -2,13 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
 #include <functional>
 
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/json_file.h"
+#include "aerial_lift/pointcloud/las_format.h"
+#include "aerial_lift/pointcloud/ply_reader.h"
 #include "aerial_lift/scene/class_table.h"
 #include "aerial_lift/scene/sam_masks.h"
 #include "aerial_lift/scene/segmenter_protocol.h"
+#include "laz_test_records.h"
 #include "scene_builder.h"
 #include "test_support.h"
 
@@ -61,6 +66,31 @@ TEST(Scene, ExposesPosesAndDepthInEnuMetres) {
   ASSERT_TRUE(dense->read(10, chunk));
   EXPECT_NEAR(chunk.positions[0].z(), 5.0, 1e-9);
   EXPECT_NEAR(chunk.normals[0].z(), 1.0f, 1e-6);
+}
+
+// A dense cloud delivered as LAZ is the scene's dense cloud as the PLY was.
+TEST(Scene, ADenseLazCloudIsReadAsThePlyWas) {
+  testing::TempDir dir;
+  testing::writeMiniScene(dir.path());
+  PlyReader ply(dir / "dense.ply");
+  const PointChunk points = readAllPoints(ply);
+  std::vector<std::uint8_t> records(points.size() * 20, 0);  // LAS point format 0, scale 0.01
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int a = 0; a < 3; ++a)
+      storeLe(records.data() + 20 * i + 4 * a, static_cast<std::int32_t>(std::lround(points.positions[i][a] * 100)));
+  const std::vector<std::uint8_t> laz = testing::assembleLaz(0, 0, records);
+  std::ofstream(dir / "dense.laz", std::ios::binary)
+      .write(reinterpret_cast<const char*>(laz.data()), static_cast<std::streamsize>(laz.size()));
+  std::filesystem::remove(dir / "dense.ply");
+
+  const Scene scene = Scene::open(dir.path());
+  EXPECT_EQ(scene.inventory().dense_path.filename(), "dense.laz");
+  EXPECT_EQ(scene.inventory().dense_points, points.size());
+  auto dense = scene.openDensePoints();
+  const PointChunk enu = readAllPoints(*dense);
+  ASSERT_EQ(enu.size(), points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    EXPECT_LT((enu.positions[i] - scene.georeference().modelToEnu(points.positions[i])).norm(), 0.01);
 }
 
 TEST(Scene, SplitJsonOverridesTheDefault) {

@@ -1,4 +1,4 @@
-add_library(aerial_lift_testing STATIC draco_checks.cc external_tools.cc js_check.cc las_js_check.cc las_tiles.cc open_mesh_reading.cc
+add_library(aerial_lift_testing STATIC draco_checks.cc external_tools.cc js_check.cc las_js_check.cc las_tiles.cc laz_test_records.cc open_mesh_reading.cc
             scene_builder.cc test_support.cc validator_tools.cc whole_files.cc)
 target_include_directories(aerial_lift_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aerial_lift_testing PUBLIC aerial_lift_core aerial_lift_scene aerial_lift_pointcloud aerial_lift_field

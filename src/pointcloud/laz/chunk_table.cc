@@ -21,6 +21,11 @@ std::vector<LazChunk> decodeLazChunkTable(const std::uint8_t* begin, const std::
                                           std::uint32_t count, bool variable,
                                           std::uint32_t chunk_size, std::uint64_t total_points,
                                           std::uint64_t first_chunk, std::uint64_t data_end) {
+  // Every chunk holds a point and a byte at least: a count beyond either is no table of this file.
+  if (count > total_points || (first_chunk <= data_end && count > data_end - first_chunk))
+    throw tableError(std::to_string(count) + " chunks for " + std::to_string(total_points) +
+                     " points in " + std::to_string(data_end - std::min(first_chunk, data_end)) +
+                     " bytes");
   LazDecoder decoder(begin, end);
   LazIntegerCodec codec(32, 2);
   std::vector<LazChunk> chunks;
@@ -44,6 +49,8 @@ std::vector<LazChunk> decodeLazChunkTable(const std::uint8_t* begin, const std::
       throw tableError("chunk " + std::to_string(i + 1) + " of " + std::to_string(count) +
                        " holds " + std::to_string(chunk.points) + " points, past the " +
                        std::to_string(total_points) + " of the header");
+    if (chunk.bytes == 0)
+      throw tableError("chunk " + std::to_string(i + 1) + " of " + std::to_string(count) + " is empty");
     if (chunk.bytes > data_end || offset > data_end - chunk.bytes)
       throw tableError("chunk " + std::to_string(i + 1) + " of " + std::to_string(count) +
                        " (" + std::to_string(chunk.bytes) + " bytes at byte " +

@@ -308,6 +308,12 @@ constexpr std::uint32_t kZeroDiffSymbols = 6;
 
 bool fitsInt32(std::int64_t v) { return v == static_cast<std::int32_t>(v); }
 
+// The 64 bits of a GPS time moved by a difference, wrapping as the encoder's subtraction did.
+std::int64_t plus(std::int64_t time, std::int32_t difference) {
+  return static_cast<std::int64_t>(static_cast<std::uint64_t>(time) +
+                                   static_cast<std::uint64_t>(static_cast<std::int64_t>(difference)));
+}
+
 // LASzip's rounding of the multiple (I32_QUANTIZE).
 std::int32_t quantize(float f) {
   return f >= 0 ? static_cast<std::int32_t>(f + 0.5f) : static_cast<std::int32_t>(f - 0.5f);
@@ -367,7 +373,7 @@ class GpsTime11Item : public PointwiseItem {
         const std::uint32_t symbol = decoder.decodeSymbol(zero_diff_);
         if (symbol == 1) {
           diffs_[last_] = codec_.decode(decoder, 0, 0);
-          times_[last_] += diffs_[last_];
+          times_[last_] = plus(times_[last_], diffs_[last_]);
           extremes_[last_] = 0;
         } else if (symbol == 2) {
           decodeFull(decoder);
@@ -378,7 +384,7 @@ class GpsTime11Item : public PointwiseItem {
       } else {
         const std::uint32_t symbol = decoder.decodeSymbol(multi_);
         if (symbol < kMultiUnchanged) {
-          times_[last_] += decodeMultiple(decoder, symbol);
+          times_[last_] = plus(times_[last_], decodeMultiple(decoder, symbol));
         } else if (symbol == kMultiCodeFull) {
           decodeFull(decoder);
         } else if (symbol > kMultiCodeFull) {

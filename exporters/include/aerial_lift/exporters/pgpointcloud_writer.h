@@ -16,8 +16,8 @@ namespace aerial_lift {
 
 class Connection;
 
-// The path given to open() is the libpq connection string ("host=... dbname=...").
-// Table `table` (lower-case [schema.]name), created when missing:
+// The database is given as a libpq connection string ("host=... dbname=..."); messages name it
+// by target() only, which never holds the password. Table `table` (lower-case [schema.]name), created when missing:
 //   id serial PRIMARY KEY, run_id text NOT NULL, pa pcpatch NOT NULL, exported_at timestamptz,
 // with an index on run_id. The patches' schema (pointcloud_formats, one entry per SRID and
 // offsets): X, Y, Z int32 at scale 0.001 (offsets: the bounds' minimum rounded down to the metre),
@@ -30,10 +30,15 @@ class PgPointCloudWriter : public PointWriter {
  public:
   static constexpr std::size_t kPatchPoints = 1000;
 
-  PgPointCloudWriter(std::string table, std::string run_id);
+  // Error when the connection string cannot be parsed.
+  PgPointCloudWriter(std::string dsn, std::string table, std::string run_id);
   ~PgPointCloudWriter() override;
 
-  void open(const std::filesystem::path& dsn, const PointSetDescription& description) override;
+  // "PostgreSQL host=... port=... dbname=... user=...": the name to give exportPoints() as `out`.
+  const std::string& target() const { return target_; }
+
+  // `target`: a name for messages only (the database is the constructor's).
+  void open(const std::filesystem::path& target, const PointSetDescription& description) override;
   void write(const PointChunk& chunk) override;
   void commit() override;
 
@@ -41,6 +46,8 @@ class PgPointCloudWriter : public PointWriter {
   void insertPatch(const std::vector<std::uint8_t>& points);
   std::string patchHex(const std::vector<std::uint8_t>& points) const;
 
+  std::string dsn_;
+  std::string target_;
   std::string table_;
   std::string run_id_;
   std::unique_ptr<Connection> connection_;
