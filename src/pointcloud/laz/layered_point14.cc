@@ -9,13 +9,12 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <limits>
-#include <optional>
 
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/pointcloud/las_format.h"
 #include "aerial_lift/pointcloud/laz/integer_codec.h"
 #include "aerial_lift/pointcloud/laz/layered_parts.h"
+#include "aerial_lift/pointcloud/laz/laz_predictors.h"
 
 namespace aerial_lift {
 namespace {
@@ -113,19 +112,6 @@ bool gpsTimeChanged(std::uint64_t time, std::uint64_t last) {
   return std::isless(a, b) || std::isgreater(a, b) || std::isunordered(a, b);
 }
 
-// Coordinates are coded as differences that wrap (the decoder wraps them back).
-std::int32_t wrappingDifference(std::int32_t a, std::int32_t b) {
-  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) - static_cast<std::uint32_t>(b));
-}
-
-std::int32_t wrappingSum(std::int32_t a, std::int32_t b) {
-  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) + static_cast<std::uint32_t>(b));
-}
-
-std::int32_t wrappingProduct(std::int32_t a, std::int32_t b) {
-  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) * static_cast<std::uint32_t>(b));
-}
-
 // --- the contexts ---
 
 // Which of six return classes (single, first, last, intermediate ... of how many) the return
@@ -190,48 +176,6 @@ std::uint32_t returnStep(std::uint32_t last, std::uint32_t now) {
   return 3;
 }
 
-// LASzip's running "median" of five coordinate differences: five sorted values into which each
-// new one is inserted, pushing out the largest or (alternately, when a value lands at or beyond
-// the middle) the smallest. It is the format's predictor, not a true median of the last five.
-class Median5 {
- public:
-  std::int32_t get() const { return values_[2]; }
-
-  void add(std::int32_t v) {
-    const std::int32_t middle = values_[2];
-    if (drop_largest_) {
-      std::size_t at = 4;
-      for (; at > 0 && values_[at - 1] > v; --at) values_[at] = values_[at - 1];
-      values_[at] = v;
-      drop_largest_ = v < middle;
-    } else {
-      std::size_t at = 0;
-      for (; at < 4 && values_[at + 1] < v; ++at) values_[at] = values_[at + 1];
-      values_[at] = v;
-      drop_largest_ = !(middle < v);
-    }
-  }
-
- private:
-  std::array<std::int32_t, 5> values_{};
-  bool drop_largest_ = true;
-};
-
-// A table of symbol models made at first use (a fresh model is the same whenever it is made).
-template <std::size_t N>
-class LazyModels {
- public:
-  explicit LazyModels(std::uint32_t symbols) : symbols_(symbols) {}
-  LazSymbolModel& operator[](std::size_t i) {
-    if (!models_[i]) models_[i].emplace(symbols_);
-    return *models_[i];
-  }
-
- private:
-  std::uint32_t symbols_;
-  std::array<std::optional<LazSymbolModel>, N> models_;
-};
-
 // --- GPS time ---
 
 // The multiplier symbols: 1..499 the ratio to the last difference, 500 larger, 501..509 the
@@ -283,15 +227,6 @@ bool differenceFits(std::uint64_t time, std::uint64_t reference, std::int32_t& d
   const auto wide = static_cast<std::int64_t>(time - reference);
   difference = static_cast<std::int32_t>(wide);
   return wide == difference;
-}
-
-// LASzip's rounding of the ratio (add or subtract a half in float, truncate). Out of the int32
-// range it relies on the x86 conversion, which gives INT32_MIN.
-std::int32_t roundRatio(float ratio) {
-  const float shifted = ratio >= 0 ? ratio + 0.5f : ratio - 0.5f;
-  if (!(shifted > -2147483649.0f && shifted < 2147483648.0f))
-    return std::numeric_limits<std::int32_t>::min();
-  return static_cast<std::int32_t>(shifted);
 }
 
 // --- the per-channel context ---

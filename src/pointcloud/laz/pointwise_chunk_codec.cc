@@ -3,102 +3,16 @@
 // which is stored raw. Written by hand from the LAZ format description (Debian 12 has no LAZ
 // library); each item keeps one state that its encoder and decoder share, so the two cannot drift.
 #include <array>
-#include <cmath>
 #include <cstring>
 
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/pointcloud/las_format.h"
 #include "aerial_lift/pointcloud/laz/chunk_codec.h"
 #include "aerial_lift/pointcloud/laz/integer_codec.h"
+#include "aerial_lift/pointcloud/laz/laz_predictors.h"
 
 namespace aerial_lift {
 namespace {
-
-// Models indexed by a byte of context, made when a context first occurs (as LASzip does).
-class ContextModels {
- public:
-  explicit ContextModels(std::uint32_t symbols) : symbols_(symbols) {}
-  LazSymbolModel& operator[](std::size_t context) {
-    if (!models_[context]) models_[context] = std::make_unique<LazSymbolModel>(symbols_);
-    return *models_[context];
-  }
-
- private:
-  std::uint32_t symbols_;
-  std::array<std::unique_ptr<LazSymbolModel>, 256> models_;
-};
-
-// LASzip's running "median of five" of the last coordinate differences: an insertion into a
-// sorted window that alternately drops the lowest or highest value. Reproduced exactly, since the
-// prediction must equal the encoder's.
-class MedianOfFive {
- public:
-  std::int32_t get() const { return values_[2]; }
-  void add(std::int32_t v) {
-    auto& a = values_;
-    if (high_) {
-      if (v < a[2]) {
-        a[4] = a[3];
-        a[3] = a[2];
-        if (v < a[0]) {
-          a[2] = a[1];
-          a[1] = a[0];
-          a[0] = v;
-        } else if (v < a[1]) {
-          a[2] = a[1];
-          a[1] = v;
-        } else {
-          a[2] = v;
-        }
-      } else {
-        if (v < a[3]) {
-          a[4] = a[3];
-          a[3] = v;
-        } else {
-          a[4] = v;
-        }
-        high_ = false;
-      }
-    } else {
-      if (a[2] < v) {
-        a[0] = a[1];
-        a[1] = a[2];
-        if (a[4] < v) {
-          a[2] = a[3];
-          a[3] = a[4];
-          a[4] = v;
-        } else if (a[3] < v) {
-          a[2] = a[3];
-          a[3] = v;
-        } else {
-          a[2] = v;
-        }
-      } else {
-        if (a[1] < v) {
-          a[0] = a[1];
-          a[1] = v;
-        } else {
-          a[0] = v;
-        }
-        high_ = true;
-      }
-    }
-  }
-
- private:
-  std::array<std::int32_t, 5> values_{};
-  bool high_ = true;
-};
-
-std::int32_t wrappingAdd(std::int32_t a, std::int32_t b) {
-  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) + static_cast<std::uint32_t>(b));
-}
-std::int32_t wrappingSub(std::int32_t a, std::int32_t b) {
-  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) - static_cast<std::uint32_t>(b));
-}
-std::int32_t wrappingMul(std::int32_t a, std::int32_t b) {
-  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) * static_cast<std::uint32_t>(b));
-}
 
 // One item of a record: the first record sets the state, later ones are coded against it.
 class PointwiseItem {
@@ -263,13 +177,13 @@ class Point10Item : public PointwiseItem {
                        const Point10& p) {
     const std::uint32_t single = n == 1 ? 1 : 0;
     const std::int32_t dx =
-        code(dx_, x_median_[m].get(), wrappingSub(p.x, last_.x), single);
-    last_.x = wrappingAdd(last_.x, dx);
+        code(dx_, x_median_[m].get(), wrappingDifference(p.x, last_.x), single);
+    last_.x = wrappingSum(last_.x, dx);
     x_median_[m].add(dx);
     std::uint32_t k = dx_.k();
-    const std::int32_t dy = code(dy_, y_median_[m].get(), wrappingSub(p.y, last_.y),
+    const std::int32_t dy = code(dy_, y_median_[m].get(), wrappingDifference(p.y, last_.y),
                                  single + (k < 20 ? (k & ~1u) : 20));
-    last_.y = wrappingAdd(last_.y, dy);
+    last_.y = wrappingSum(last_.y, dy);
     y_median_[m].add(dy);
     k = (dx_.k() + dy_.k()) / 2;
     last_.z = code(z_, last_height_[l], p.z, single + (k < 18 ? (k & ~1u) : 18));
@@ -278,14 +192,14 @@ class Point10Item : public PointwiseItem {
 
   Point10 last_;
   std::array<std::uint16_t, 16> last_intensity_{};
-  std::array<MedianOfFive, 16> x_median_;
-  std::array<MedianOfFive, 16> y_median_;
+  std::array<Median5, 16> x_median_;
+  std::array<Median5, 16> y_median_;
   std::array<std::int32_t, 8> last_height_{};
   LazSymbolModel changed_values_{64};
   std::array<LazSymbolModel, 2> scan_angle_{LazSymbolModel(256), LazSymbolModel(256)};
-  ContextModels returns_{256};
-  ContextModels classification_{256};
-  ContextModels user_data_{256};
+  LazyModels<256> returns_{256};
+  LazyModels<256> classification_{256};
+  LazyModels<256> user_data_{256};
   LazIntegerCodec intensity_{16, 4};
   LazIntegerCodec point_source_{16, 1};
   LazIntegerCodec dx_{32, 2};
@@ -312,11 +226,6 @@ bool fitsInt32(std::int64_t v) { return v == static_cast<std::int32_t>(v); }
 std::int64_t plus(std::int64_t time, std::int32_t difference) {
   return static_cast<std::int64_t>(static_cast<std::uint64_t>(time) +
                                    static_cast<std::uint64_t>(static_cast<std::int64_t>(difference)));
-}
-
-// LASzip's rounding of the multiple (I32_QUANTIZE).
-std::int32_t quantize(float f) {
-  return f >= 0 ? static_cast<std::int32_t>(f + 0.5f) : static_cast<std::int32_t>(f - 0.5f);
 }
 
 class GpsTime11Item : public PointwiseItem {
@@ -411,24 +320,24 @@ class GpsTime11Item : public PointwiseItem {
   // A difference that the last one (diffs_[last_] != 0) predicts up to a rounded multiple.
   void encodeMultiple(LazEncoder& encoder, std::int32_t diff) {
     const std::int32_t last = diffs_[last_];
-    const std::int32_t multi = quantize(static_cast<float>(diff) / static_cast<float>(last));
+    const std::int32_t multi = roundRatio(static_cast<float>(diff) / static_cast<float>(last));
     if (multi == 1) {
       encoder.encodeSymbol(multi_, 1);
       codec_.encode(encoder, last, diff, 1);
       extremes_[last_] = 0;
     } else if (multi > 0 && multi < static_cast<std::int32_t>(kMulti)) {
       encoder.encodeSymbol(multi_, static_cast<std::uint32_t>(multi));
-      codec_.encode(encoder, wrappingMul(multi, last), diff, multi < 10 ? 2 : 3);
+      codec_.encode(encoder, wrappingProduct(multi, last), diff, multi < 10 ? 2 : 3);
     } else if (multi >= static_cast<std::int32_t>(kMulti)) {
       encoder.encodeSymbol(multi_, kMulti);
-      codec_.encode(encoder, wrappingMul(kMulti, last), diff, 4);
+      codec_.encode(encoder, wrappingProduct(kMulti, last), diff, 4);
       countExtreme(diff);
     } else if (multi < 0 && multi > kMultiMinus) {
       encoder.encodeSymbol(multi_, static_cast<std::uint32_t>(static_cast<std::int32_t>(kMulti) - multi));
-      codec_.encode(encoder, wrappingMul(multi, last), diff, 5);
+      codec_.encode(encoder, wrappingProduct(multi, last), diff, 5);
     } else if (multi < 0) {
       encoder.encodeSymbol(multi_, kMulti - kMultiMinus);
-      codec_.encode(encoder, wrappingMul(kMultiMinus, last), diff, 6);
+      codec_.encode(encoder, wrappingProduct(kMultiMinus, last), diff, 6);
       countExtreme(diff);
     } else {
       encoder.encodeSymbol(multi_, 0);
@@ -449,16 +358,16 @@ class GpsTime11Item : public PointwiseItem {
       countExtreme(diff);
     } else if (symbol < kMulti) {
       const auto multi = static_cast<std::int32_t>(symbol);
-      diff = codec_.decode(decoder, wrappingMul(multi, last), multi < 10 ? 2 : 3);
+      diff = codec_.decode(decoder, wrappingProduct(multi, last), multi < 10 ? 2 : 3);
     } else if (symbol == kMulti) {
-      diff = codec_.decode(decoder, wrappingMul(kMulti, last), 4);
+      diff = codec_.decode(decoder, wrappingProduct(kMulti, last), 4);
       countExtreme(diff);
     } else {
       const std::int32_t multi = static_cast<std::int32_t>(kMulti) - static_cast<std::int32_t>(symbol);
       if (multi > kMultiMinus) {
-        diff = codec_.decode(decoder, wrappingMul(multi, last), 5);
+        diff = codec_.decode(decoder, wrappingProduct(multi, last), 5);
       } else {
-        diff = codec_.decode(decoder, wrappingMul(kMultiMinus, last), 6);
+        diff = codec_.decode(decoder, wrappingProduct(kMultiMinus, last), 6);
         countExtreme(diff);
       }
     }
