@@ -2,8 +2,8 @@
 # The results table of the paper's Tables 2-6 on the synthetic benchmark: for each preset and seed,
 # the demo pipeline (geometry with the MVS depth prior, fused semantic labels, grouped instances),
 # then from the same geometry: the semantic field on the raw labels (Semantic-NeRF style), the
-# instance ablation (SAM masks / + geometry filter / + filter + cross-view grouping) for both
-# instance methods, and a geometry without the depth prior. Every figure comes from `aerial_lift
+# instance ablation (SAM masks / + geometry filter / + filter + cross-view grouping per view or in
+# the ground plan) for both instance methods, and a geometry without the depth prior. Every figure comes from `aerial_lift
 # eval`; the script only gathers them into OUT/results.md and OUT/results.json.
 #
 #   bench/results_table.sh [--out DIR] [--presets "small medium"] [--seeds "1 2 3"] [--table-only]
@@ -60,6 +60,7 @@ evaluate() {  # run folder -> its eval JSON next to it
     RUN="$CASE/run"
     "$AL" --quiet group "$SCENE" --run "$RUN" --output sam --no-filter --no-cross-view
     "$AL" --quiet group "$SCENE" --run "$RUN" --output filtered --no-cross-view
+    "$AL" --quiet group "$SCENE" --run "$RUN" --output per_view --method views
     derived_run "$RUN" "$CASE/semantic_raw" semantic instance
     "$AL" --quiet train "$SCENE" --run "$CASE/semantic_raw" --stage semantic --semantic-labels raw
     evaluate "$CASE/semantic_raw"
@@ -74,7 +75,7 @@ evaluate() {  # run folder -> its eval JSON next to it
       evaluate "$CASE/instance_${method}_gt"
     done
     for method in contrastive assignment; do
-      for labels in sam filtered groups; do
+      for labels in sam filtered per_view groups; do
         derived_run "$RUN" "$CASE/instance_${method}_$labels" instance
         "$AL" --quiet train "$SCENE" --run "$CASE/instance_${method}_$labels" --stage instance \
           --instance-method "$method" --instance-labels "$labels"
@@ -111,7 +112,9 @@ rows = [  # (table, row label, file, json path)
 for method in ("contrastive", "assignment"):
     rows.append(("Tab. 4 instances", f"PQ^scene 2-D, {method}, true building ids", f"instance_{method}_gt", ("fields", "instance_pq", "pq")))
 for method in ("contrastive", "assignment"):
-    for labels, name in (("sam", "SAM masks"), ("filtered", "+ geometry filter"), ("groups", "+ filter + cross-view")):
+    for labels, name in (("sam", "SAM masks"), ("filtered", "+ geometry filter"),
+                         ("per_view", "+ filter + cross-view per view (Algorithm 1)"),
+                         ("groups", "+ filter + cross-view in the ground plan")):
         rows.append(("Tab. 5 instances", f"PQ^scene 2-D, {method}, {name}", f"instance_{method}_{labels}", ("fields", "instance_pq", "pq")))
         rows.append(("Tab. 5 instances", f"PQ^scene 3-D points, {method}, {name}", f"instance_{method}_{labels}", ("points", "building_pq", "pq")))
 rows += [

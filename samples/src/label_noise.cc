@@ -7,6 +7,7 @@
 #include <queue>
 #include <set>
 #include <tuple>
+#include <unordered_map>
 
 #include <opencv2/imgproc.hpp>
 
@@ -23,7 +24,7 @@ using nlohmann::json;
 
 // Sub-keys of the per-view draws.
 enum : std::uint64_t { kRoofDraw = 1, kCarDraw, kTreeDraw, kJitterX, kJitterY, kPatchWeights, kMergeDraw,
-                       kPieceDraw, kGroundSeeds, kGroundWarp, kIdShuffle };
+                       kPieceDraw, kGroundSeeds, kGroundWarp, kIdShuffle, kFacetDraw, kMissingDraw };
 
 bool isRoofSurface(std::uint8_t surface) {
   return surface == static_cast<std::uint8_t>(SurfaceKind::Roof) ||
@@ -106,6 +107,76 @@ cv::Mat_<T> jitterBorders(const cv::Mat_<T>& labels, int pixels, std::uint64_t k
   return out;
 }
 
+// A building's pixels cut along its facets and height steps: 4-neighbour regions in which
+// neighbouring pixels' normals agree within 15 degrees and their depths within 0.5 m. Regions of
+// fewer than max(12, 2 %) pixels join the region they share the longest border with, so that a
+// facet cut leaves no crumbs.
+std::vector<std::vector<int>> facetPieces(const std::vector<int>& pixels, const CityViewTruth& truth) {
+  const int width = truth.classes.cols;
+  std::unordered_map<int, int> slot;  // pixel -> index in `pixels`
+  for (std::size_t k = 0; k < pixels.size(); ++k) slot.emplace(pixels[k], static_cast<int>(k));
+  auto similar = [&](int a, int b) {
+    const cv::Vec3f na = truth.normals(a / width, a % width), nb = truth.normals(b / width, b % width);
+    return na.dot(nb) > std::cos(15.0 * M_PI / 180.0) &&
+           std::abs(truth.depth(a / width, a % width) - truth.depth(b / width, b % width)) < 0.5f;
+  };
+  auto neighbours = [&](int p, auto&& visit) {
+    const int x = p % width;
+    for (int q : {p - width, p + width, x > 0 ? p - 1 : -1, x + 1 < width ? p + 1 : -1})
+      if (q >= 0) {
+        const auto found = slot.find(q);
+        if (found != slot.end()) visit(found->second);
+      }
+  };
+  std::vector<int> region(pixels.size(), -1);
+  int regions = 0;
+  for (std::size_t start = 0; start < pixels.size(); ++start) {
+    if (region[start] >= 0) continue;
+    std::vector<int> stack{static_cast<int>(start)};
+    region[start] = regions;
+    while (!stack.empty()) {
+      const int k = stack.back();
+      stack.pop_back();
+      neighbours(pixels[static_cast<std::size_t>(k)], [&](int other) {
+        if (region[static_cast<std::size_t>(other)] < 0 && similar(pixels[static_cast<std::size_t>(k)], pixels[static_cast<std::size_t>(other)]))
+          region[static_cast<std::size_t>(other)] = regions, stack.push_back(other);
+      });
+    }
+    ++regions;
+  }
+  std::vector<std::size_t> size(static_cast<std::size_t>(regions), 0);
+  for (int r : region) ++size[static_cast<std::size_t>(r)];
+  const std::size_t crumb = std::max<std::size_t>(12, pixels.size() / 50);
+  std::vector<int> parent(static_cast<std::size_t>(regions));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](int r) {
+    while (parent[static_cast<std::size_t>(r)] != r) r = parent[static_cast<std::size_t>(r)];
+    return r;
+  };
+  std::vector<int> order(static_cast<std::size_t>(regions));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return size[static_cast<std::size_t>(a)] < size[static_cast<std::size_t>(b)]; });
+  for (int r : order) {
+    if (size[static_cast<std::size_t>(root(r))] >= crumb) continue;
+    std::map<int, int> border;
+    for (std::size_t k = 0; k < pixels.size(); ++k)
+      if (root(region[k]) == root(r))
+        neighbours(pixels[k], [&](int other) {
+          const int o = root(region[static_cast<std::size_t>(other)]);
+          if (o != root(r)) ++border[o];
+        });
+    if (border.empty()) continue;
+    const int into = std::max_element(border.begin(), border.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+    size[static_cast<std::size_t>(into)] += size[static_cast<std::size_t>(root(r))];
+    parent[static_cast<std::size_t>(root(r))] = into;
+  }
+  std::map<int, std::vector<int>> grouped;
+  for (std::size_t k = 0; k < pixels.size(); ++k) grouped[root(region[k])].push_back(pixels[k]);
+  std::vector<std::vector<int>> pieces;
+  for (auto& [r, members] : grouped) pieces.push_back(std::move(members));
+  return pieces;
+}
+
 // Double-checks a JSON object's keys against the known ones.
 void requireKnownKeys(const json& object, const std::set<std::string>& known, const std::string& where,
                       const std::string& source) {
@@ -174,8 +245,11 @@ json LabelNoiseModel::toJson() const {
           {"cars", {{"miss_probability", car_miss_probability}}},
           {"trees", {{"morphology_px", {tree_morphology_min_px, tree_morphology_max_px}}}},
           {"borders", {{"jitter_px", border_jitter_px}}},
-          {"sam", {{"piece_area", sam_piece_area}, {"max_pieces", sam_max_pieces},
-                   {"merge_touching_probability", sam_merge_probability}, {"ground_patch_px", sam_ground_patch_px}}}};
+          {"sam", {{"style", sam_style}, {"piece_area", sam_piece_area}, {"max_pieces", sam_max_pieces},
+                   {"merge_touching_probability", sam_merge_probability}, {"ground_patch_px", sam_ground_patch_px},
+                   {"facet_cut_probability", sam_facet_cut_probability},
+                   {"missing_probability", sam_missing_probability},
+                   {"missing_fraction", {sam_missing_min, sam_missing_max}}}}};
 }
 
 LabelNoiseModel LabelNoiseModel::fromJson(const json& document, const std::string& source) {
@@ -204,17 +278,55 @@ LabelNoiseModel LabelNoiseModel::fromJson(const json& document, const std::strin
       readRange<int>(trees, "morphology_px", "trees", 0, 8, {m.tree_morphology_min_px, m.tree_morphology_max_px}, source);
   const json& borders = group("borders", {"jitter_px"});
   m.border_jitter_px = readInteger(borders, "jitter_px", "borders", 0, 4, m.border_jitter_px, source);
-  const json& sam = group("sam", {"piece_area", "max_pieces", "merge_touching_probability", "ground_patch_px"});
+  const json& sam = group("sam", {"style", "piece_area", "max_pieces", "merge_touching_probability", "ground_patch_px",
+                                  "facet_cut_probability", "missing_probability", "missing_fraction"});
+  if (sam.contains("style")) {
+    const json& style = sam["style"];
+    const auto& names = samStyleNames();
+    if (!style.is_string() || std::find(names.begin(), names.end(), style.get<std::string>()) == names.end())
+      throw fileError(source, "\"sam.style\" must be one of the SAM style names");
+    m = m.withSamStyle(style.get<std::string>());
+  }
   m.sam_piece_area = readNumber(sam, "piece_area", "sam", 1e-4, 1, m.sam_piece_area, source);
   m.sam_max_pieces = readInteger(sam, "max_pieces", "sam", 1, 64, m.sam_max_pieces, source);
   m.sam_merge_probability = readNumber(sam, "merge_touching_probability", "sam", 0, 1, m.sam_merge_probability, source);
   m.sam_ground_patch_px = readInteger(sam, "ground_patch_px", "sam", 4, 4096, m.sam_ground_patch_px, source);
+  m.sam_facet_cut_probability =
+      readNumber(sam, "facet_cut_probability", "sam", 0, 1, m.sam_facet_cut_probability, source);
+  m.sam_missing_probability = readNumber(sam, "missing_probability", "sam", 0, 1, m.sam_missing_probability, source);
+  std::tie(m.sam_missing_min, m.sam_missing_max) =
+      readRange<double>(sam, "missing_fraction", "sam", 0.0, 0.9, {m.sam_missing_min, m.sam_missing_max}, source);
   return m;
 }
 
 LabelNoiseModel LabelNoiseModel::fromJsonFile(const std::filesystem::path& path) {
   requireReadableFile(path);
   return fromJson(readJsonFile(path), path.string());
+}
+
+const std::vector<std::string>& samStyleNames() {
+  static const std::vector<std::string> names{"default", "pieces", "ridges", "merged", "partial", "heavy"};
+  return names;
+}
+
+LabelNoiseModel LabelNoiseModel::withSamStyle(const std::string& style) const {
+  const auto& names = samStyleNames();
+  if (std::find(names.begin(), names.end(), style) == names.end())
+    throw Error("unknown SAM style \"" + style + "\" (use default, pieces, ridges, merged, partial or heavy)");
+  const LabelNoiseModel defaults;
+  LabelNoiseModel m = *this;
+  m.sam_style = style;
+  m.sam_piece_area = defaults.sam_piece_area;
+  m.sam_max_pieces = defaults.sam_max_pieces;
+  m.sam_merge_probability = defaults.sam_merge_probability;
+  m.sam_facet_cut_probability = defaults.sam_facet_cut_probability;
+  m.sam_missing_probability = defaults.sam_missing_probability;
+  const bool heavy = style == "heavy";
+  if (heavy || style == "pieces") m.sam_piece_area = 0.01, m.sam_max_pieces = 12;
+  if (heavy || style == "ridges") m.sam_facet_cut_probability = 0.75;
+  if (heavy || style == "merged") m.sam_merge_probability = 0.2;  // a touching pair: 1 - 0.8^2 = 36 %
+  if (heavy || style == "partial") m.sam_missing_probability = 1.0 / 3.0;
+  return m;
 }
 
 std::uint64_t cameraNoiseKey(const std::string& name, int width, int height, double fx, double fy, double cx,
@@ -403,6 +515,9 @@ cv::Mat1w simulateSamMasks(const CityViewTruth& truth, const LabelNoiseModel& mo
     const int wanted = model.samPieces(found == fractions.end() ? 0.0 : found->second);
     KeyedRandom rng(hashKey({view_key, kPieceDraw, id}));
     std::vector<std::vector<int>> pieces{pixels};
+    if (model.sam_facet_cut_probability > 0 &&
+        KeyedRandom(hashKey({view_key, kFacetDraw, id})).bernoulli(model.sam_facet_cut_probability))
+      pieces = facetPieces(pixels, truth);
     for (int attempt = 0; static_cast<int>(pieces.size()) < wanted && attempt < 20 * wanted; ++attempt) {
       const auto largest = std::max_element(pieces.begin(), pieces.end(),
                                             [](const auto& a, const auto& b) { return a.size() < b.size(); });
@@ -427,6 +542,14 @@ cv::Mat1w simulateSamMasks(const CityViewTruth& truth, const LabelNoiseModel& mo
     for (const auto& piece : pieces) {
       for (int p : piece) ids(p / width, p % width) = next_id;
       ++next_id;
+    }
+    if (model.sam_missing_probability > 0) {
+      KeyedRandom missing(hashKey({view_key, kMissingDraw, id}));
+      if (missing.bernoulli(model.sam_missing_probability)) {
+        const double fraction = missing.uniform(model.sam_missing_min, model.sam_missing_max);
+        const auto target = static_cast<std::size_t>(std::lround(fraction * pixels.size()));
+        for (int p : growPatches(pixels, width, height, target, 1, missing.next())) ids(p / width, p % width) = 0;
+      }
     }
   }
 

@@ -156,8 +156,9 @@ void requireReplaceableSceneFolder(const fs::path& folder) {
 SynthSummary generateSyntheticScene(const SynthOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const SynthPreset preset = synthPreset(options.preset);
-  const LabelNoiseModel noise =
+  LabelNoiseModel noise =
       options.noise_file.empty() ? LabelNoiseModel{} : LabelNoiseModel::fromJsonFile(options.noise_file);
+  if (!options.sam_style.empty()) noise = noise.withSamStyle(options.sam_style);
   if (options.out.empty()) throw Error("synth: no output folder given");
   requireReplaceableSceneFolder(options.out);
   const Similarity3 model_to_enu = syntheticModelToEnu(options.seed);

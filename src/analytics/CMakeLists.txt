@@ -1,5 +1,5 @@
 aerial_lift_library(aerial_lift_analytics
-  SOURCES alpha_shape_outline.cc building_analysis.cc building_heights.cc building_quality.cc building_id_cleanup.cc
+  SOURCES alpha_shape_outline.cc building_analysis.cc continuous_roofs.cc building_heights.cc building_quality.cc building_id_cleanup.cc
           footprint.cc footprint_assignment.cc
           footprint_subdivision.cc inventory_io.cc isolated_points.cc lod_meshes.cc mesh_validation.cc
           outline_refinement.cc outline_regularisation.cc outline_simplification.cc photo_coverage.cc point_index.cc polygon_distance.cc

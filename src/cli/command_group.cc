@@ -1,5 +1,5 @@
-// aerial_lift group SCENE --run RUN [--tau 0.5] [--min-height 10]: geometry-guided filtering of
-// nested SAM masks and cross-view instance grouping.
+// aerial_lift group SCENE --run RUN [--method plan|views] [--tau 0.5] [--min-height 10]:
+// geometry-guided filtering of nested SAM masks and cross-view instance grouping.
 
 #include <memory>
 
@@ -14,6 +14,7 @@ namespace {
 
 struct GroupCommandOptions {
   std::string scene, run;
+  std::string method = "plan";
   GroupingOptions grouping;
 };
 
@@ -22,7 +23,21 @@ void setupGroup(CLI::App& app, const GlobalOptions&) {
   CLI::App* command = app.add_subcommand("group", "Filter nested SAM masks by geometry and group masks across views");
   command->add_option("scene", o->scene, "Scene folder")->required();
   command->add_option("--run", o->run, "Run folder with a trained geometry stage")->required();
-  command->add_option("--tau", o->grouping.tau, "Intersection over the smaller area that merges masks")
+  command->add_option("--method", o->method,
+                      "plan: one vote per view for each pair of neighbouring ground-plan cells, ids the same in every "
+                      "view; views: Aerial Lifting's Algorithm 1, per view from its neighbours")
+      ->check(CLI::IsMember({"plan", "views"}));
+  command->add_option("--tau", o->grouping.tau, "views: intersection over the smaller area that merges masks")
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--cell", o->grouping.plan.cell_m, "plan: cell side in metres (0: twice a pixel's ground size, at least 0.5 m)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--min-share", o->grouping.plan.min_share,
+                      "plan: share of the views that must see the border of two cores inside one mask to join them")
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--min-area", o->grouping.plan.min_area_m2, "plan: smallest ground area (m2) of a group")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--core-share", o->grouping.plan.core_share,
+                      "plan: the same share for two neighbouring cells to be one core")
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--min-height", o->grouping.min_height, "Altitude spread (m) below which nested masks are dropped");
   command->add_flag("!--no-filter", o->grouping.filter, "Skip the geometry-guided filtering");
@@ -36,6 +51,7 @@ void setupGroup(CLI::App& app, const GlobalOptions&) {
     const Scene scene = Scene::open(o->scene, {false});
     Run run = Run::open(o->run);
     const RunLock lock(run.folder());
+    o->grouping.method = groupingMethodFromName(o->method);
     groupInstanceLabels(scene, run, o->grouping);
   });
 }

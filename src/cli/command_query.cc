@@ -29,6 +29,11 @@ void setupQuery(CLI::App& app, const GlobalOptions&) {
   command->add_option("--points", o->points, "Another cloud to label (.ply, .las or .laz, in the model frame)");
   command->add_option("--min-building-points", o->cleanup.min_building_points, "Smaller pieces are fragments");
   command->add_option("--cluster-tolerance", o->cleanup.cluster_tolerance, "Metres between points of one building piece");
+  command->add_flag("!--no-roof-joins", o->cleanup.join_continuous_roofs,
+                    "Keep ids apart whose roofs run on into each other without a step");
+  command->add_option("--roof-step", o->cleanup.roofs.height_tolerance_m,
+                      "Height difference (m) of two roofs where they meet above which they are apart")
+      ->check(CLI::PositiveNumber);
   command->add_option("--footprints", o->footprints,
                       "Official footprints (GPKG, GeoJSON, Shapefile, \"PG:...\"): building ids per footprint, recorded for analyse");
   command->add_option("--footprint-id", o->footprint_id, "Field of --footprints whose value every building export carries");

@@ -1,5 +1,5 @@
 // aerial_lift synth --preset tiny|small|medium|large --seed N --out SCENE [--origin LAT,LON,H]
-// [--noise FILE]: generates a synthetic aerial city scene with its ground truth.
+// [--noise FILE] [--sam-style STYLE]: generates a synthetic aerial city scene with its ground truth.
 
 #include <cmath>
 #include <cstdio>
@@ -7,6 +7,7 @@
 
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/progress.h"
+#include "aerial_lift/synth/label_noise.h"
 #include "aerial_lift/synth/preset.h"
 #include "aerial_lift/synth/synth_scene.h"
 #include "command.h"
@@ -20,6 +21,7 @@ struct SynthCommandOptions {
   std::string out;
   std::string origin;
   std::string noise;
+  std::string sam_style;
 };
 
 // "LAT,LON,H" (H optional, metres above the WGS 84 ellipsoid).
@@ -56,6 +58,11 @@ void setupSynthCommand(CLI::App& app, const GlobalOptions&) {
   command->add_option("--origin", options->origin,
                       "Georeference origin LAT,LON,H (default 22.5431,113.9366,0)");
   command->add_option("--noise", options->noise, "Label-noise parameters (JSON, the schema of gt/noise.json)");
+  command->add_option("--sam-style", options->sam_style,
+                      "How the SAM masks cut buildings: default, pieces (many pieces per roof), ridges (along facets and "
+                      "height steps), merged (touching buildings in one mask), partial (parts of roofs in no mask), "
+                      "heavy (all of them); over --noise, it sets the building masks' parameters")
+      ->check(CLI::IsMember(samStyleNames()));
   command->callback([options] {
     SynthOptions synth;
     synth.preset = options->preset;
@@ -63,6 +70,7 @@ void setupSynthCommand(CLI::App& app, const GlobalOptions&) {
     synth.out = options->out;
     if (!options->origin.empty()) synth.origin = parseOrigin(options->origin);
     synth.noise_file = options->noise;
+    synth.sam_style = options->sam_style;
     const SynthSummary s = generateSyntheticScene(synth);
     char line[256];
     std::snprintf(line, sizeof line, "%d images of %dx%d, %zu buildings, %zu sparse points, %zu dense points in %s",

@@ -121,6 +121,23 @@ std::vector<SegmentMatch> findMatches(const PairCounts& pairs, const SegmentArea
   return result;
 }
 
+// The mean number of segments on the other side holding >= 10 % of a segment's samples, over the
+// segments (of one side, id != 0) that have at least one.
+double meanOverlappingSegments(const PairCounts& pairs, const std::unordered_map<std::uint32_t, std::uint64_t>& areas,
+                               bool of_true_segments) {
+  std::unordered_map<std::uint32_t, int> counted;
+  for (const auto& [key, count] : pairs) {
+    const std::uint32_t p = predictedOf(key), t = trueOf(key);
+    if (p == 0 || t == 0) continue;
+    const std::uint32_t segment = of_true_segments ? t : p;
+    if (10 * count >= areas.at(segment)) ++counted[segment];
+  }
+  if (counted.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0.0;
+  for (const auto& [segment, n] : counted) sum += n;
+  return sum / static_cast<double>(counted.size());
+}
+
 }  // namespace
 
 SegmentOverlap::SegmentOverlap(TrueZero true_zero) : true_zero_(true_zero) {}
@@ -187,6 +204,8 @@ PanopticResult SegmentOverlap::result() const {
   PanopticResult result;
   result.true_segments = static_cast<int>(areas.truth.size());
   result.predicted_segments = static_cast<int>(areas.predicted.size());
+  result.predicted_per_true = meanOverlappingSegments(pair_counts_, areas.truth, true);
+  result.true_per_predicted = meanOverlappingSegments(pair_counts_, areas.predicted, false);
   result.true_positives = static_cast<int>(matched.size());
   result.false_negatives = result.true_segments - result.true_positives;
   std::unordered_set<std::uint32_t> matched_predictions;

@@ -73,7 +73,9 @@ nlohmann::json panopticFigures(const SegmentOverlap& overlap) {
           {"rq", 100.0 * r.rq},
           {"true_positives", r.true_positives},
           {"false_positives", r.false_positives},
-          {"false_negatives", r.false_negatives}};
+          {"false_negatives", r.false_negatives},
+          {"ids_per_true_building", r.predicted_per_true},
+          {"true_buildings_per_id", r.true_per_predicted}};
 }
 
 // Building ids where `classes` says building, 0 elsewhere; the valid mask leaves unlabelled truth out.
@@ -109,15 +111,17 @@ nlohmann::json evaluateLabels(const Scene& scene, const std::function<cv::Mat1b(
           {"semantic_all_views", semanticFigures(all_matrix, classes)}};
 }
 
-// 2-D building instance masks (ids local to each view, 0 = none) of the test views against the
-// true building ids: the raw SAM masks where the raw labels say building, or grouped masks.
-nlohmann::json evaluateInstanceLabels(const Scene& scene, const std::function<cv::Mat1i(const View&)>& ids_of) {
+// 2-D building instance masks (ids local to each view unless `consistent_ids`, 0 = none) of the
+// test views against the true building ids: the raw SAM masks where the raw labels say building,
+// or grouped masks.
+nlohmann::json evaluateInstanceLabels(const Scene& scene, const std::function<cv::Mat1i(const View&)>& ids_of,
+                                      bool consistent_ids = false) {
   SegmentOverlap overlap(TrueZero::background);
   const auto views = scene.testViews();
   Progress progress("eval 2-D instances", views.size(), "views");
   for (const View* view : views) {
     cv::Mat1i ids = ids_of(*view);
-    tagWithView(ids, *view);
+    if (!consistent_ids) tagWithView(ids, *view);
     addBuildingSegments(overlap, ids, loadTruth(scene, *view));
     progress.advance();
   }
@@ -349,7 +353,7 @@ nlohmann::json evaluateScene(const Scene& scene, const Run* run, const BlockPlan
       cv::Mat1i ids;
       readSingleChannelImage(folder / (v.stem + ".png"), CV_16U).convertTo(ids, CV_32S);
       return ids;
-    });
+    }, record.value("consistent_ids", false));
   }
   if (run->stageDone("geometry")) out["fields"] = evaluateFields(scene, *run);
   const fs::path labelled = labelledPointsPath(*run);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <random>
+#include <unordered_map>
 
 #include "aerial_lift/cluster/hdbscan.h"
 #include "aerial_lift/core/error.h"
@@ -335,11 +336,26 @@ nlohmann::json buildingPrototypes(const TrainedFields& geometry, const SceneBox&
   }
   std::vector<int> clusters;
   std::string how;
-  if (method == InstanceMethod::Contrastive) {
+  if (labels.consistent_across_views) {
+    // Ids that are the same in every view name the buildings themselves: one prototype per id
+    // (the mean of its pixels' outputs), so that no clustering can split a roof or join two.
+    std::unordered_map<int, int> cluster_of_id;
+    clusters.resize(hits.size());
+    for (std::size_t k = 0; k < hits.size(); ++k) {
+      const ViewPixel& c = candidates[hits[k]];
+      const cv::Mat1i& ids = labels.ids[c.view];
+      const int id = ids(c.pixel / ids.cols, c.pixel % ids.cols);
+      clusters[k] = cluster_of_id.try_emplace(id, static_cast<int>(cluster_of_id.size())).first->second;
+    }
+    clusters = splitGroupsSpatially(surface_xy, clusters, kPieceCell, min_cluster_size);
+    how = "one per id of the labels, split on the ground plan";
+  } else if (method == InstanceMethod::Contrastive) {
     HdbscanOptions hdbscan_options;
     hdbscan_options.min_cluster_size = min_cluster_size;
-    clusters = hdbscan(rendered, hdbscan_options).labels;
-    how = "HDBSCAN of the embeddings";
+    // A cluster of embeddings may hold buildings far apart whose embeddings the loss never had to
+    // tell apart (they share no view): each cluster is split into its pieces on the ground plan.
+    clusters = splitGroupsSpatially(surface_xy, hdbscan(rendered, hdbscan_options).labels, kPieceCell, min_cluster_size);
+    how = "HDBSCAN of the embeddings, split on the ground plan";
   } else {
     std::vector<int> slots(hits.size());
     for (std::size_t k = 0; k < hits.size(); ++k) {

@@ -56,7 +56,9 @@ InstanceLabels instanceLabels(const Scene& scene, const Run& run, const std::str
                               const SemanticSource& semantic, const std::vector<const View*>& views) {
   InstanceLabels labels;
   labels.views = views;
-  labels.consistent_across_views = kind == "gt";
+  const auto group = run.stages().find("group:" + kind);
+  labels.consistent_across_views =
+      kind == "gt" || (group != run.stages().end() && group->value("consistent_ids", false));
   const fs::path folder = kind == "gt" ? scene.root() / "gt" / "instance" : run.labelsFolder(kind);
   if (kind != "sam" && !fs::is_directory(folder))
     throw fileError(folder, "not found (instance labels are sam, gt, or the output of aerial_lift group)");

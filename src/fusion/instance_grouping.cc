@@ -8,12 +8,14 @@
 #include <unordered_map>
 
 #include "aerial_lift/core/atomic_file.h"
+#include "aerial_lift/core/error.h"
 #include "aerial_lift/core/image_io.h"
 #include "aerial_lift/core/progress.h"
 #include "aerial_lift/field/field_renderer.h"
 #include "aerial_lift/field/label_sources.h"
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/fusion/mask_filter.h"
+#include "aerial_lift/fusion/plan_grouping.h"
 #include "aerial_lift/fusion/rendered_depth.h"
 #include "aerial_lift/scene/scene.h"
 
@@ -54,6 +56,14 @@ cv::Mat1i projectMasks(const GroupingView& from, const GroupingView& into, int s
 std::uint64_t pairKey(int a, int b) { return (std::uint64_t(std::min(a, b)) << 32) | std::uint32_t(std::max(a, b)); }
 
 }  // namespace
+
+std::string groupingMethodName(GroupingMethod method) { return method == GroupingMethod::kPlan ? "plan" : "views"; }
+
+GroupingMethod groupingMethodFromName(const std::string& name) {
+  if (name == "plan") return GroupingMethod::kPlan;
+  if (name == "views") return GroupingMethod::kViews;
+  throw Error("unknown grouping method \"" + name + "\" (use plan or views)");
+}
 
 cv::Mat1i groupView(const GroupingView& view, const std::vector<const GroupingView*>& neighbours,
                     const GroupingOptions& options) {
@@ -190,14 +200,30 @@ void groupInstanceLabels(const Scene& scene, Run& run, const GroupingOptions& op
   }
   std::vector<DepthView> depth_views;
   for (const auto& v : views) depth_views.push_back(v.depth);
-  const auto neighbours = overlappingViews(depth_views, options.max_neighbours);
+  bool in_plan = options.cross_view && options.method == GroupingMethod::kPlan;
+  PlanGroupingResult plan;
+  if (in_plan) {
+    plan = groupInPlan(views, options.plan);
+    Progress::message("group", std::to_string(plan.group_count) + " buildings in the ground plan (cells of " +
+                                   std::to_string(plan.cell_m) + " m)");
+    if (plan.group_count == 0) {
+      // Nothing the photos agree on (a field trained too briefly renders no usable depth): the
+      // masks are grouped per view rather than not at all.
+      Progress::message("group", "no building in the ground plan: grouping per view instead");
+      in_plan = false;
+    }
+  }
+  const auto neighbours = in_plan ? std::vector<std::vector<std::size_t>>(views.size())
+                                  : overlappingViews(depth_views, options.max_neighbours);
   std::vector<double> seconds(views.size(), 0.0);
   writeDirectoryAtomically(run.labelsFolder(options.output), [&](const fs::path& folder) {
     Progress progress("group", views.size(), "views");
     tbb::parallel_for(std::size_t(0), views.size(), [&](std::size_t v) {
       const auto view_start = std::chrono::steady_clock::now();
       cv::Mat1i groups = views[v].masks;
-      if (options.cross_view) {
+      if (in_plan) {
+        groups = plan.groups[v];
+      } else if (options.cross_view) {
         std::vector<const GroupingView*> near;
         for (std::size_t u : neighbours[v]) near.push_back(&views[u]);
         groups = groupView(views[v], near, options);
@@ -218,6 +244,8 @@ void groupInstanceLabels(const Scene& scene, Run& run, const GroupingOptions& op
                                  " s per view on average (" + std::to_string(longest) + " s at most)");
   nlohmann::json& record = run.stage("group:" + options.output);
   record = {{"status", "done"},
+            {"method", groupingMethodName(in_plan || !options.cross_view ? options.method : GroupingMethod::kViews)},
+            {"consistent_ids", in_plan},
             {"tau", options.tau},
             {"min_height", options.min_height},
             {"filter", options.filter},

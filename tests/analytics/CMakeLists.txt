@@ -1,5 +1,5 @@
 aerial_lift_test(analytics_tests
-  SOURCES sampled_buildings.cc building_heights_test.cc building_id_cleanup_test.cc footprint_test.cc roof_planes_test.cc
+  SOURCES sampled_buildings.cc building_heights_test.cc building_id_cleanup_test.cc continuous_roofs_test.cc footprint_test.cc roof_planes_test.cc
           mesh_validation_test.cc lod_meshes_test.cc building_analysis_test.cc building_quality_test.cc inventory_io_test.cc roof_parts_test.cc roof_pieces_test.cc
           survey_area_test.cc
           synthetic_city.cc synthetic_city_test.cc

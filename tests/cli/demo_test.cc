@@ -86,6 +86,11 @@ void expectEveryDeliverableAndTheSummary(const Demo& d) {
   EXPECT_LE(miou, 100.0);
   EXPECT_TRUE(eval["buildings"].contains("median_footprint_iou"));
   EXPECT_TRUE(eval["grouped_labels"].contains("groups"));
+  // The masks were grouped in the ground plan: ids the same in every view, for the instance field.
+  const nlohmann::json group = readJsonFile(d.root / "run" / "run.json")["stages"]["group:groups"];
+  EXPECT_EQ(group["method"], "plan");
+  EXPECT_EQ(group["consistent_ids"], true);
+  EXPECT_TRUE(eval["points"]["building_pq"].contains("ids_per_true_building"));
   // Field figures inside the scene box (where the fields are defined) and over all pixels.
   const double outside = eval["fields"]["labelled_pixels_outside_box_pct"];
   EXPECT_GE(outside, 0.0);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "aerial_lift/core/error.h"
 
@@ -63,6 +64,26 @@ TEST(PanopticQuality, SplitSegmentVoidAndAnIouOfExactlyOneHalf) {
   EXPECT_DOUBLE_EQ(result.sq, 2.0 / 3.0);
   EXPECT_DOUBLE_EQ(result.rq, 1.0 / 2.5);
   EXPECT_DOUBLE_EQ(result.pq, (2.0 / 3.0) / 2.5);
+  // Fragmentation: A is split over 10 and 11 (8 and 4 of its 12 samples), B lies on 12 (and on
+  // no prediction): 1.5 predicted ids per true segment; each prediction holds one true segment.
+  EXPECT_DOUBLE_EQ(result.predicted_per_true, 1.5);
+  EXPECT_DOUBLE_EQ(result.true_per_predicted, 1.0);
+}
+
+TEST(PanopticQuality, FragmentationCountsSharesOfATenthOrMore) {
+  // True 1 (100 points): 60 on prediction 7, 31 on 8, 9 on 9 (under a tenth). Prediction 7 also
+  // holds all 20 points of true 2: 7 merges two buildings (60 and 20 of its 80, both >= 10 %).
+  std::vector<std::uint32_t> predicted, truth;
+  auto add = [&](std::uint32_t p, std::uint32_t t, int n) {
+    predicted.insert(predicted.end(), n, p);
+    truth.insert(truth.end(), n, t);
+  };
+  add(7, 1, 60), add(8, 1, 31), add(9, 1, 9), add(7, 2, 20);
+  SegmentOverlap overlap(TrueZero::background);
+  overlap.add(predicted.data(), truth.data(), predicted.size());
+  const PanopticResult r = overlap.result();
+  EXPECT_DOUBLE_EQ(r.predicted_per_true, (2.0 + 1.0) / 2.0);
+  EXPECT_DOUBLE_EQ(r.true_per_predicted, (2.0 + 1.0 + 1.0) / 3.0);
 }
 
 TEST(PanopticQuality, BackgroundZeroCountsAgainstPredictions) {
@@ -145,6 +166,8 @@ TEST(PanopticQuality, NoSegmentsGivesNaN) {
   const cv::Mat zeros(3, 3, CV_16UC1, cv::Scalar(0));
   overlap.add(zeros, zeros);
   EXPECT_TRUE(std::isnan(overlap.result().pq));
+  EXPECT_TRUE(std::isnan(overlap.result().predicted_per_true));
+  EXPECT_TRUE(std::isnan(overlap.result().true_per_predicted));
 }
 
 TEST(PanopticQuality, BadInputIsAnErrorAndCountsNothing) {

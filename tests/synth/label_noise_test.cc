@@ -250,6 +250,98 @@ TEST(SamMasks, SometimesMergeTouchingBuildings) {
   EXPECT_NEAR(merged / double(kViews), 0.0975, 0.05);
 }
 
+TEST(SamStyles, PiecesCutALargeRoofIntoManyPiecesDifferentlyInEveryView) {
+  const LabelNoiseModel pieces = LabelNoiseModel{}.withSamStyle("pieces");
+  CityViewTruth t = groundTruth();
+  const cv::Rect box = centredBox(0.1);  // 1 + 0.1 / 1 % = 11 pieces (default: 3)
+  addRoof(t, 1, box);
+  std::set<std::vector<int>> cuts;
+  for (int v = 0; v < 6; ++v) {
+    const cv::Mat1w masks = simulateSamMasks(t, pieces, 3, keyOf(v));
+    EXPECT_EQ(static_cast<int>(idsInside(masks, box).size()), pieces.samPieces(visibleRoofFractions(t).at(1)));
+    // Where the cuts fall: which pixels along the roof's middle row share a mask with their left neighbour.
+    std::vector<int> same;
+    for (int x = box.x + 2; x < box.x + box.width - 2; ++x) same.push_back(masks(box.y + box.height / 2, x) == masks(box.y + box.height / 2, x - 1));
+    cuts.insert(same);
+  }
+  EXPECT_EQ(pieces.samPieces(0.1), 11);
+  EXPECT_EQ(cuts.size(), 6u) << "the cuts differ in every view";
+}
+
+TEST(SamStyles, RidgesCutAGableRoofAlongItsRidgeInThreeViewsOfFour) {
+  LabelNoiseModel ridges = LabelNoiseModel{}.withSamStyle("ridges");
+  ridges.sam_piece_area = 1.0;  // no straight cuts: only the ridge
+  ridges.border_jitter_px = 0;
+  CityViewTruth t = groundTruth();
+  const cv::Rect roof(40, 40, 60, 40);
+  addRoof(t, 1, roof);
+  t.normals(cv::Rect(40, 40, 30, 40)).setTo(cv::Vec3f(-0.5f, 0, 0.866f));  // the west slope
+  t.normals(cv::Rect(70, 40, 30, 40)).setTo(cv::Vec3f(0.5f, 0, 0.866f));   // the east slope
+  int cut = 0;
+  constexpr int kViews = 200;
+  for (int v = 0; v < kViews; ++v) {
+    const cv::Mat1w masks = simulateSamMasks(t, ridges, 5, keyOf(v));
+    const int west = masks(60, 50), east = masks(60, 90);
+    ASSERT_NE(west, 0);
+    ASSERT_NE(east, 0);
+    EXPECT_EQ(cv::countNonZero(masks(cv::Rect(40, 40, 30, 40)) == west), 30 * 40);
+    if (west != east) {
+      ++cut;
+      EXPECT_EQ(cv::countNonZero(masks(cv::Rect(70, 40, 30, 40)) == east), 30 * 40) << "the cut is the ridge";
+    }
+  }
+  EXPECT_NEAR(cut / double(kViews), 0.75, 0.1);
+}
+
+TEST(SamStyles, PartialLeavesAPatchOfTheRoofInNoMaskAndMergedJoinsNeighbours) {
+  LabelNoiseModel partial = LabelNoiseModel{}.withSamStyle("partial");
+  partial.sam_missing_min = partial.sam_missing_max = 0.25;
+  CityViewTruth t = groundTruth();
+  const cv::Rect left(40, 50, 40, 40), right(80, 50, 40, 40);
+  addRoof(t, 1, left);
+  addRoof(t, 2, right);
+  int missing = 0;
+  constexpr int kViews = 150;
+  for (int v = 0; v < kViews; ++v) {
+    const cv::Mat1w masks = simulateSamMasks(t, partial, 6, keyOf(v));
+    const int holes = cv::countNonZero(masks(cv::Rect(42, 52, 36, 36)) == 0);
+    if (holes > 0) {
+      ++missing;
+      EXPECT_NEAR(cv::countNonZero(masks(left) == 0) / double(left.area()), 0.25, 0.05);
+    }
+  }
+  EXPECT_NEAR(missing / double(kViews), 1.0 / 3.0, 0.1);
+  // merged: each building draws a merge one time in five, so P(shared mask) = 1 - 0.8^2 = 0.36.
+  const LabelNoiseModel merged = LabelNoiseModel{}.withSamStyle("merged");
+  int shared = 0;
+  for (int v = 0; v < 400; ++v) {
+    const cv::Mat1w masks = simulateSamMasks(t, merged, 4, keyOf(v));
+    shared += masks(70, 60) == masks(70, 100);
+  }
+  EXPECT_NEAR(shared / 400.0, 0.36, 0.08);
+}
+
+TEST(SamStyles, HeavyHasThemAllDefaultKeepsTheDefaultsAndTheStyleRoundTrips) {
+  const LabelNoiseModel defaults;
+  const LabelNoiseModel heavy = defaults.withSamStyle("heavy");
+  EXPECT_EQ(heavy.sam_style, "heavy");
+  EXPECT_GT(heavy.sam_facet_cut_probability, 0);
+  EXPECT_GT(heavy.sam_missing_probability, 0);
+  EXPECT_GT(heavy.sam_merge_probability, defaults.sam_merge_probability);
+  EXPECT_GT(heavy.samPieces(0.1), defaults.samPieces(0.1));
+  EXPECT_EQ(heavy.withSamStyle("default").toJson(), defaults.toJson());
+  EXPECT_EQ(LabelNoiseModel::fromJson(heavy.toJson(), "x").toJson(), heavy.toJson());
+  EXPECT_EQ(LabelNoiseModel::fromJson({{"sam", {{"style", "heavy"}}}}, "x").toJson(), heavy.toJson());
+  EXPECT_THROW(defaults.withSamStyle("gentle"), Error);
+  try {
+    LabelNoiseModel::fromJson({{"sam", {{"style", "gentle"}}}}, "noise.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("noise.json"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("sam.style"), std::string::npos);
+  }
+}
+
 TEST(LabelNoiseModel, ReadsPartialFilesAndRejectsMalformedOnesNamingTheKey) {
   testing::TempDir dir;
   const LabelNoiseModel defaults;

@@ -3,11 +3,13 @@
 // points are split into connected pieces (PCL Euclidean clustering); the largest piece keeps the
 // id, other large pieces become buildings of their own (an id is never two far-apart places), and
 // small fragments (and building points left without an id) join the building they touch or, when
-// they touch none, lose their id. Buildings too small to be one are treated as fragments.
+// they touch none, lose their id. Buildings too small to be one are treated as fragments. Last,
+// ids whose roofs run on into each other without a step are joined (continuous_roofs.h).
 
 #include <cstddef>
 #include <cstdint>
 
+#include "aerial_lift/analytics/continuous_roofs.h"
 #include "aerial_lift/pointcloud/point_chunk.h"
 
 namespace aerial_lift {
@@ -16,12 +18,15 @@ struct BuildingCleanupOptions {
   double cluster_tolerance = 1.5;         // metres between points of one piece
   std::size_t min_building_points = 150;  // smaller pieces are fragments
   double attach_radius = 3.0;             // metres within which a fragment joins a building
+  bool join_continuous_roofs = true;
+  ContinuousRoofOptions roofs;
 };
 
 struct BuildingCleanupStatistics {
   int pieces_split_off = 0;    // became buildings of their own
   int fragments_attached = 0;  // joined a neighbouring building
   int fragments_dropped = 0;   // touched no building: id 0
+  int roofs_joined = 0;        // ids joined into a neighbour whose roof theirs runs on into
   int buildings = 0;           // distinct ids after the clean-up
 };
 

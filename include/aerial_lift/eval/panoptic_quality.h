@@ -27,6 +27,10 @@ struct PanopticResult {
   int true_positives = 0, false_positives = 0, false_negatives = 0;
   int ignored_predictions = 0;  // unmatched predicted segments lying more than half in void
   int true_segments = 0, predicted_segments = 0;
+  // Fragmentation: the mean, over true segments that share at least a tenth of their samples with
+  // some predicted segment, of how many predicted segments do (1 = never split); and the same for
+  // predicted segments and true ones (1 = never merged). NaN without such segments.
+  double predicted_per_true = 0.0, true_per_predicted = 0.0;
 };
 
 struct SegmentMatch {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "aerial_lift/fusion/plan_grouping.h"
 #include "aerial_lift/fusion/view_projection.h"
 #include "aerial_lift/scene/sam_masks.h"
 
@@ -20,11 +21,19 @@ namespace aerial_lift {
 class Scene;
 class Run;
 
+// How masks are grouped: per view from its neighbours (Algorithm 1), or once for all views in the
+// ground plan (plan_grouping.h), which gives ids that are the same in every view.
+enum class GroupingMethod { kViews, kPlan };
+std::string groupingMethodName(GroupingMethod method);
+GroupingMethod groupingMethodFromName(const std::string& name);
+
 struct GroupingOptions {
+  GroupingMethod method = GroupingMethod::kPlan;
   double tau = 0.5;
   double min_height = 10.0;   // metres, geometry-guided filtering
   bool filter = true;         // geometry-guided filtering of nested masks
   bool cross_view = true;     // cross-view grouping
+  PlanGroupingOptions plan;   // of the plan method
   int max_neighbours = 12;    // overlapping views used per view
   int stride = 2;             // pixel step when projecting neighbours
   std::string semantic_labels = "fused";  // which labels say "building" (fused, raw or gt)
@@ -45,7 +54,8 @@ cv::Mat1i groupView(const GroupingView& view, const std::vector<const GroupingVi
 // more than a fifth of the smaller one; at most max_neighbours, most overlapping first.
 std::vector<std::vector<std::size_t>> overlappingViews(const std::vector<DepthView>& views, int max_neighbours);
 
-// The `group` command: RUN/labels/<output>/<stem>.png (16-bit group ids) for every view.
+// The `group` command: RUN/labels/<output>/<stem>.png (16-bit group ids) for every view; the
+// stage record "group:<output>" says whether the ids are the same in every view (consistent_ids).
 void groupInstanceLabels(const Scene& scene, Run& run, const GroupingOptions& options);
 
 }  // namespace aerial_lift

@@ -19,6 +19,7 @@ struct SynthOptions {
   std::filesystem::path out;
   GeodeticPoint origin{22.5431, 113.9366, 0.0};
   std::filesystem::path noise_file;  // label-noise parameters; empty: the defaults of DESIGN.md §6
+  std::string sam_style;             // SAM style over those parameters (samStyleNames()); empty: theirs
 };
 
 struct SynthSummary {
