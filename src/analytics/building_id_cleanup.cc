@@ -99,6 +99,7 @@ BuildingCleanupStatistics cleanBuildingIds(PointChunk& points, int building_clas
   } else {
     stats.fragments_dropped = static_cast<int>(fragments.size());
   }
+  if (options.split_roof_steps) stats.roofs_split = splitRoofsAtSteps(points, options.roofs);
   if (options.join_continuous_roofs) stats.roofs_joined = joinContinuousRoofs(points, options.roofs);
   // Dense ids 1..n.
   std::unordered_map<std::uint32_t, std::uint32_t> renumber;

@@ -29,10 +29,15 @@ void setupQuery(CLI::App& app, const GlobalOptions&) {
   command->add_option("--points", o->points, "Another cloud to label (.ply, .las or .laz, in the model frame)");
   command->add_option("--min-building-points", o->cleanup.min_building_points, "Smaller pieces are fragments");
   command->add_option("--cluster-tolerance", o->cleanup.cluster_tolerance, "Metres between points of one building piece");
-  command->add_flag("!--no-roof-joins", o->cleanup.join_continuous_roofs,
-                    "Keep ids apart whose roofs run on into each other without a step");
-  command->add_option("--roof-step", o->cleanup.roofs.height_tolerance_m,
-                      "Height difference (m) of two roofs where they meet above which they are apart")
+  command->add_flag("!--no-roof-splits", o->cleanup.split_roof_steps,
+                    "Keep an id whole where its roof steps (split by default: terrace houses sharing an id)");
+  command->add_option("--roof-split-step", o->cleanup.roofs.split_step_m,
+                      "Height step (m) within an id's roof that splits it")
+      ->check(CLI::PositiveNumber);
+  command->add_flag("--roof-joins", o->cleanup.join_continuous_roofs,
+                    "Join ids whose roofs run on into each other without a step (ridges SAM cut)");
+  command->add_option("--roof-join-step", o->cleanup.roofs.height_tolerance_m,
+                      "Height difference (m) of two roofs where they meet below which --roof-joins joins them")
       ->check(CLI::PositiveNumber);
   command->add_option("--footprints", o->footprints,
                       "Official footprints (GPKG, GeoJSON, Shapefile, \"PG:...\"): building ids per footprint, recorded for analyse");

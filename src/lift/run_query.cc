@@ -98,6 +98,7 @@ void recordQuery(Run& run, const QueryStatistics& statistics, const BuildingClea
                            {"buildings", cleanup.buildings},
                            {"pieces_split_off", cleanup.pieces_split_off},
                            {"fragments_attached", cleanup.fragments_attached},
+                           {"roofs_split", cleanup.roofs_split},
                            {"roofs_joined", cleanup.roofs_joined},
                            {"fragments_dropped", cleanup.fragments_dropped},
                            {"source", source_name},

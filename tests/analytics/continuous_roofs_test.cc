@@ -1,6 +1,7 @@
-// Joining ids whose roofs run on into each other: the two slopes of a gable roof carried by two
-// ids become one; two touching flat roofs of different heights, and ids that only touch at a
-// corner, stay apart.
+// Building ids that follow roof continuity: two touching roofs of different heights carried by one
+// id become two, a gable roof and a small rooftop structure stay with their id; the two slopes of a
+// gable roof carried by two ids are joined, while touching roofs at a step, and ids that only
+// touch at a corner, stay apart.
 
 #include "aerial_lift/analytics/continuous_roofs.h"
 
@@ -8,6 +9,7 @@
 
 #include <cmath>
 #include <functional>
+#include <set>
 
 namespace aerial_lift {
 namespace {
@@ -37,8 +39,7 @@ TEST(ContinuousRoofs, GableSlopesJoinStepsAndCornersStayApart) {
   addRoof(points, 60, 70, 10, 20, 6, [](double, double) { return 6.0; });
   // Building points without an id stay without one.
   addRoof(points, 80, 82, 0, 2, 0, [](double, double) { return 5.0; });
-  const int joined = joinContinuousRoofs(points, {});
-  EXPECT_EQ(joined, 1);
+  EXPECT_EQ(joinContinuousRoofs(points, {}), 1);
   auto idAt = [&](double x, double y) {
     for (std::size_t i = 0; i < points.size(); ++i)
       if (std::abs(points.positions[i].x() - x) < 0.25 && std::abs(points.positions[i].y() - y) < 0.25)
@@ -52,6 +53,24 @@ TEST(ContinuousRoofs, GableSlopesJoinStepsAndCornersStayApart) {
   EXPECT_EQ(idAt(55, 5), 5u);
   EXPECT_EQ(idAt(65, 15), 6u) << "a corner is no border";
   EXPECT_EQ(idAt(81, 1), 0u);
+}
+
+TEST(ContinuousRoofs, AnIdIsSplitWhereItsRoofStepsButNotAlongASlopeOrAtASmallStructure) {
+  PointChunk points;
+  // Id 1: terrace houses 8 m and 12 m high, touching along x = 10.
+  addRoof(points, 0, 10, 0, 12, 1, [](double, double) { return 8.0; });
+  addRoof(points, 10, 20, 0, 12, 1, [](double, double) { return 12.0; });
+  // Id 2: a gable roof (35 degree slopes) with a 2 x 2 m structure 3 m above the roof on it.
+  addRoof(points, 40, 52, 0, 12, 2, [](double x, double y) {
+    const double roof = 10.0 - std::abs(x - 46.0) * std::tan(35 * M_PI / 180);
+    return x >= 42 && x < 44 && y >= 4 && y < 6 ? roof + 3.0 : roof;
+  });
+  EXPECT_EQ(splitRoofsAtSteps(points, {}), 1);
+  std::set<std::uint32_t> terrace, gable;
+  for (std::size_t i = 0; i < points.size(); ++i) (points.positions[i].x() < 30 ? terrace : gable).insert(points.building_ids[i]);
+  EXPECT_EQ(terrace.size(), 2u) << "the 4 m step splits the terrace id";
+  EXPECT_EQ(gable, std::set<std::uint32_t>{2}) << "slopes and a small structure keep the id";
+  EXPECT_EQ(terrace.count(0), 0u);
 }
 
 }  // namespace

@@ -4,7 +4,8 @@
 // id, other large pieces become buildings of their own (an id is never two far-apart places), and
 // small fragments (and building points left without an id) join the building they touch or, when
 // they touch none, lose their id. Buildings too small to be one are treated as fragments. Last,
-// ids whose roofs run on into each other without a step are joined (continuous_roofs.h).
+// ids are split where their roofs step and, if asked, joined where they run on into each other
+// (continuous_roofs.h).
 
 #include <cstddef>
 #include <cstdint>
@@ -18,7 +19,8 @@ struct BuildingCleanupOptions {
   double cluster_tolerance = 1.5;         // metres between points of one piece
   std::size_t min_building_points = 150;  // smaller pieces are fragments
   double attach_radius = 3.0;             // metres within which a fragment joins a building
-  bool join_continuous_roofs = true;
+  bool split_roof_steps = true;
+  bool join_continuous_roofs = false;
   ContinuousRoofOptions roofs;
 };
 
@@ -27,6 +29,7 @@ struct BuildingCleanupStatistics {
   int fragments_attached = 0;  // joined a neighbouring building
   int fragments_dropped = 0;   // touched no building: id 0
   int roofs_joined = 0;        // ids joined into a neighbour whose roof theirs runs on into
+  int roofs_split = 0;         // new ids of roof pieces that stepped against the rest of their id
   int buildings = 0;           // distinct ids after the clean-up
 };
 
