@@ -3,29 +3,18 @@
 # the demo pipeline (geometry with the MVS depth prior, fused semantic labels, grouped instances),
 # then from the same geometry: the semantic field on the raw labels (Semantic-NeRF style), the
 # instance ablation (SAM masks / + geometry filter / + filter + cross-view grouping per view or in
-# the ground plan) for both instance methods, and a geometry without the depth prior. Every figure comes from `aerial_lift
-# eval`; the script only gathers them into OUT/results.md and OUT/results.json.
+# the ground plan) for both instance methods, a geometry without the depth prior, and the 3-D point
+# baseline of bench/classify_baseline.sh (trained on other seeds' cities). Every figure comes from
+# `aerial_lift eval`; the script only gathers them into OUT/results.md and OUT/results.json.
 #
 #   bench/results_table.sh [--out DIR] [--presets "small medium"] [--seeds "1 2 3"] [--table-only]
 # --table-only gathers the table from the eval files already in DIR.
 set -euo pipefail
-ROOT="$(cd "$(dirname "$0")/.." && pwd)"
-AL="${AERIAL_LIFT:-$ROOT/build/src/cli/aerial_lift}"
+source "$(dirname "$0")/lib.sh"
 OUT=results
 PRESETS="small"
 SEEDS="1"
-RUN_PIPELINE=1
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --out) OUT="$2"; shift 2 ;;
-    --presets) PRESETS="$2"; shift 2 ;;
-    --seeds) SEEDS="$2"; shift 2 ;;
-    --table-only) RUN_PIPELINE=0; shift ;;
-    *) echo "usage: $0 [--out DIR] [--presets \"small medium\"] [--seeds \"1 2 3\"] [--table-only]" >&2; exit 2 ;;
-  esac
-done
-mkdir -p "$OUT"
-OUT="$(cd "$OUT" && pwd)"
+parse_options "$0 [--out DIR] [--presets \"small medium\"] [--seeds \"1 2 3\"] [--table-only]" "OUT PRESETS SEEDS" "$@"
 
 # A copy of run $1 at $2 without the stages named after it (and without what depends on them).
 derived_run() {
@@ -86,6 +75,7 @@ evaluate() {  # run folder -> its eval JSON next to it
     "$AL" --quiet eval "$SCENE" --run "$CASE/no_depth_prior" --json > "$CASE/no_depth_prior.eval.json"
   done
 done
+[ "$RUN_PIPELINE" = 1 ] && AERIAL_LIFT="$AL" "$ROOT/bench/classify_baseline.sh" --out "$OUT" --presets "$PRESETS" --seeds "$SEEDS" > /dev/null
 
 python3 - "$OUT" <<'PY'
 import glob, json, math, os, statistics, sys
@@ -108,7 +98,12 @@ rows = [  # (table, row label, file, json path)
     ("Tab. 3 semantic field", "3-D mIoU, field on raw labels", "semantic_raw", ("points", "semantic", "miou")),
     ("Tab. 3 semantic field", "3-D mIoU, field on fused labels", "run", ("points", "semantic", "miou")),
     ("Tab. 3 semantic field", "2-D mIoU, field on true labels", "semantic_gt", ("fields", "semantic", "miou")),
+    ("Tab. 3 semantic field", "3-D mIoU, 3-D point baseline (random trees, other seeds' true 3-D classes)", "baseline_3d", ("points", "semantic", "miou")),
 ]
+for c in ("building", "ground", "car", "tree"):
+    rows += [("Tab. 3 per class", f"2-D IoU {c}, field on fused labels", "run", ("fields", "semantic", "class_iou", c)),
+             ("Tab. 3 per class", f"3-D IoU {c}, field on fused labels", "run", ("points", "semantic", "class_iou", c)),
+             ("Tab. 3 per class", f"3-D IoU {c}, 3-D point baseline", "baseline_3d", ("points", "semantic", "class_iou", c))]
 for method in ("contrastive", "assignment"):
     rows.append(("Tab. 4 instances", f"PQ^scene 2-D, {method}, true building ids", f"instance_{method}_gt", ("fields", "instance_pq", "pq")))
 for method in ("contrastive", "assignment"):
@@ -117,6 +112,8 @@ for method in ("contrastive", "assignment"):
                          ("groups", "+ filter + cross-view in the ground plan")):
         rows.append(("Tab. 5 instances", f"PQ^scene 2-D, {method}, {name}", f"instance_{method}_{labels}", ("fields", "instance_pq", "pq")))
         rows.append(("Tab. 5 instances", f"PQ^scene 3-D points, {method}, {name}", f"instance_{method}_{labels}", ("points", "building_pq", "pq")))
+for part, name in (("sq", "SQ"), ("rq", "RQ"), ("true_positives", "TP"), ("false_positives", "FP"), ("false_negatives", "FN")):
+    rows.append(("Tab. 5 instances", f"{name} 3-D points, contrastive, ground-plan groups", "instance_contrastive_groups", ("points", "building_pq", part)))
 rows += [
     ("Tab. 6 geometry", "PSNR, with MVS depth prior (dB)", "run", ("fields", "psnr")),
     ("Tab. 6 geometry", "PSNR, without depth prior (dB)", "no_depth_prior", ("fields", "psnr")),

@@ -11,26 +11,13 @@
 #                       [--table-only]
 # OUT/seed<N>/scene and OUT/seed<N>/run may be a finished demo's (they are only read).
 set -euo pipefail
-ROOT="$(cd "$(dirname "$0")/.." && pwd)"
-AL="${AERIAL_LIFT:-$ROOT/build/src/cli/aerial_lift}"
+source "$(dirname "$0")/lib.sh"
 OUT=sam_styles
 SEEDS="1 2 3"
 STYLES="default heavy"
 METHODS="plan views"
-RUN_PIPELINE=1
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --out) OUT="$2"; shift 2 ;;
-    --seeds) SEEDS="$2"; shift 2 ;;
-    --styles) STYLES="$2"; shift 2 ;;
-    --methods) METHODS="$2"; shift 2 ;;
-    --table-only) RUN_PIPELINE=0; shift ;;
-    *) echo "usage: $0 [--out DIR] [--seeds \"1 2 3\"] [--styles \"default heavy\"] [--methods \"plan views\"] [--table-only]" >&2
-       exit 2 ;;
-  esac
-done
-mkdir -p "$OUT"
-OUT="$(cd "$OUT" && pwd)"
+parse_options "$0 [--out DIR] [--seeds \"1 2 3\"] [--styles \"default heavy\"] [--methods \"plan views\"] [--table-only]" \
+  "OUT SEEDS STYLES METHODS" "$@"
 
 # The instance chain of style scene $2 from base run $1 into run folder $3 with grouping method $4.
 instance_chain() {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "point_index.h"
+#include "aerial_lift/analytics/point_index.h"
 #include "polygon_distance.h"
 
 namespace aerial_lift {

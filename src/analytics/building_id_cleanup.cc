@@ -117,4 +117,14 @@ BuildingCleanupStatistics buildingIdsFromClass(PointChunk& points, int building_
   return cleanBuildingIds(points, building_class, options);
 }
 
+BuildingCleanupOptions classOnlyCleanupOptions() {
+  BuildingCleanupOptions options;
+  options.cluster_tolerance = 1.0;
+  options.min_building_points = 150;
+  options.attach_radius = 3.0;
+  options.split_roof_steps = false;
+  options.join_continuous_roofs = false;
+  return options;
+}
+
 }  // namespace aerial_lift

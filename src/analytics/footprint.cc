@@ -11,7 +11,7 @@
 #include "outline_refinement.h"
 #include "outline_regularisation.h"
 #include "outline_simplification.h"
-#include "point_index.h"
+#include "aerial_lift/analytics/point_index.h"
 #include "polygon_distance.h"
 
 namespace aerial_lift {

@@ -1,6 +1,6 @@
 #include "aerial_lift/analytics/isolated_points.h"
 
-#include "point_index.h"
+#include "aerial_lift/analytics/point_index.h"
 
 namespace aerial_lift {
 

@@ -1,4 +1,4 @@
-#include "point_index.h"
+#include "aerial_lift/analytics/point_index.h"
 
 #include <cmath>
 #include <utility>

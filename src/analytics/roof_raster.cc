@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "point_index.h"
+#include "aerial_lift/analytics/point_index.h"
 #include "polygon_distance.h"
 
 namespace aerial_lift {

@@ -28,7 +28,7 @@ struct AnalyseOptions {
   bool forget_footprints = false;
   BuildingAnalysisOptions analysis;
   SurveyEdgeRequest survey;
-  BuildingCleanupOptions pieces{1.0, 150, 3.0, false, false, {}};  // building ids from the class alone: 3-D pieces
+  BuildingCleanupOptions pieces = classOnlyCleanupOptions();  // building ids from the class alone
 };
 
 nlohmann::json lasCodeCounts(const ClassifiedCloud& cloud) {

@@ -17,6 +17,7 @@
 #include <tuple>
 
 #include "aerial_lift/core/error.h"
+#include "aerial_lift/core/union_find.h"
 #include "kd_tree.h"
 
 namespace aerial_lift {
@@ -63,25 +64,6 @@ Neighbourhoods findNeighbourhoods(const KdTree& tree, int min_samples) {
   return result;
 }
 
-class UnionFind {
- public:
-  explicit UnionFind(int n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  int find(int x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  bool unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return false;
-    parent_[std::max(a, b)] = std::min(a, b);
-    return true;
-  }
-
- private:
-  std::vector<int> parent_;
-};
-
 struct Candidate {
   float weight_sq = kInfinity;
   int from = -1;  // tree positions
@@ -120,7 +102,7 @@ class Boruvka {
       const std::vector<Candidate> lightest = lightestEdges();
       for (const Candidate& edge : lightest) {
         if (edge.from < 0) throw Error("HDBSCAN: internal error, a component found no edge");
-        if (union_find_.unite(edge.from, edge.to)) edges.push_back(edge);
+        if (union_find_.join(edge.from, edge.to)) edges.push_back(edge);
       }
       relabelComponents();
     }

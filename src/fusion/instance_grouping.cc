@@ -11,6 +11,7 @@
 #include "aerial_lift/core/error.h"
 #include "aerial_lift/core/image_io.h"
 #include "aerial_lift/core/progress.h"
+#include "aerial_lift/core/union_find.h"
 #include "aerial_lift/field/field_renderer.h"
 #include "aerial_lift/field/label_sources.h"
 #include "aerial_lift/field/run.h"
@@ -22,16 +23,6 @@
 namespace aerial_lift {
 namespace fs = std::filesystem;
 namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void join(int a, int b) { parent[find(a)] = find(b); }
-};
 
 // A neighbour's masks projected into the view: an id map in the view's frame (2x2 splats so the
 // strided projection leaves no holes).
@@ -254,6 +245,13 @@ void groupInstanceLabels(const Scene& scene, Run& run, const GroupingOptions& op
             {"nested_masks_dropped", dropped},
             {"seconds_per_view", total / std::max<std::size_t>(1, views.size())},
             {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
+  if (in_plan)
+    record["plan"] = {{"cell_m", plan.cell_m},
+                      {"core_share", options.plan.core_share},
+                      {"min_share", options.plan.min_share},
+                      {"min_votes", options.plan.min_votes},
+                      {"min_area_m2", options.plan.min_area_m2},
+                      {"groups", plan.group_count}};
   run.save();
 }
 

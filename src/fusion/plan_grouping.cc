@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 
 #include "aerial_lift/core/error.h"
+#include "aerial_lift/core/union_find.h"
 #include "aerial_lift/fusion/instance_grouping.h"
 #include "aerial_lift/scene/camera.h"
 #include "aerial_lift/scene/scene.h"
@@ -82,17 +83,6 @@ double medianPixelGroundSize(const std::vector<GroupingView>& views) {
   return sizes[sizes.size() / 2];
 }
 
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[static_cast<std::size_t>(x)] != x)
-      x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-    return x;
-  }
-  void join(int a, int b) { parent[static_cast<std::size_t>(find(a))] = find(b); }
-};
-
 // The shared border of two cores: votes summed over its neighbouring cell pairs.
 struct BorderVotes {
   std::uint64_t together = 0, all = 0;
@@ -125,7 +115,7 @@ void mergeCoresByBorderVotes(UnionFind& sets, ForEachPair&& for_each_pair, doubl
     if (sets.find(a) != a || sets.find(b) != b) continue;  // one of them was merged since
     if (votesOf(a, b).share() != share) continue;          // a stale entry
     // b into a: a's borders gain b's.
-    sets.parent[static_cast<std::size_t>(b)] = a;
+    sets.join(b, a);
     for (int c : neighbours[b]) {
       if (c == a || sets.find(c) != c) continue;
       const BorderVotes moved = votesOf(b, c);

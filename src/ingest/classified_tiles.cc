@@ -68,9 +68,10 @@ std::map<int, int> lasCodesOfClassComments(const PlyReader& reader) {
   return codes;
 }
 
-TileRead readPly(const fs::path& path) {
+TileRead readPly(const fs::path& path, TileClasses classes) {
   PlyReader reader(path);
-  if (!reader.hasProperty("class") && !reader.hasProperty("classification") && !reader.hasProperty("scalar_Classification"))
+  const bool classified = reader.hasProperty("class") || reader.hasProperty("classification") || reader.hasProperty("scalar_Classification");
+  if (!classified && classes == TileClasses::required)
     throw fileError(path, "has no classification property (classification, scalar_Classification or class)");
   TileRead read;
   for (const std::string& comment : reader.comments())
@@ -78,6 +79,7 @@ TileRead readPly(const fs::path& path) {
   const std::map<int, int> class_codes = lasCodesOfClassComments(reader);
   PointChunk chunk;
   while (reader.read(kChunk, chunk)) {
+    if (!classified) chunk.classes.assign(chunk.size(), 0);
     for (std::uint8_t value : chunk.classes) {
       const auto code = class_codes.find(value);
       read.codes.push_back(code == class_codes.end() ? value : static_cast<std::uint8_t>(code->second));
@@ -91,12 +93,12 @@ TileRead readPly(const fs::path& path) {
   return read;
 }
 
-TileRead readTile(const fs::path& path) {
+TileRead readTile(const fs::path& path, TileClasses classes) {
   if (!fs::exists(path)) throw fileError(path, "not found");
   const std::string extension = lowercaseExtension(path);
   TileRead read;
   if (extension == ".las" || extension == ".laz") read = readLas(path);
-  else if (extension == ".ply") read = readPly(path);
+  else if (extension == ".ply") read = readPly(path, classes);
   else throw fileError(path, "is neither .las, .laz nor .ply");
   if (read.points.empty()) throw fileError(path, "holds no points");
   read.tile.path = path;
@@ -148,12 +150,12 @@ Polygon rectangleInEnu(const Eigen::AlignedBox3d& bounds, const CrsTransform& tr
 }  // namespace
 
 ClassifiedCloud readClassifiedTiles(const std::vector<fs::path>& files, const std::string& crs_request,
-                                    const LasClassMap& class_map) {
+                                    const LasClassMap& class_map, TileClasses classes) {
   if (files.empty()) throw Error("no point files given");
   std::vector<TileRead> tiles;
   Progress progress("read tiles", files.size(), "files");
   for (const fs::path& file : files) {
-    tiles.push_back(readTile(file));
+    tiles.push_back(readTile(file, classes));
     progress.advance();
   }
   progress.finish();

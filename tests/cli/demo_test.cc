@@ -90,6 +90,8 @@ void expectEveryDeliverableAndTheSummary(const Demo& d) {
   const nlohmann::json group = readJsonFile(d.root / "run" / "run.json")["stages"]["group:groups"];
   EXPECT_EQ(group["method"], "plan");
   EXPECT_EQ(group["consistent_ids"], true);
+  EXPECT_GE(group["plan"]["cell_m"].get<double>(), 0.5);  // the options it grouped with are recorded
+  EXPECT_EQ(group["plan"]["min_area_m2"], 50.0);
   EXPECT_TRUE(eval["points"]["building_pq"].contains("ids_per_true_building"));
   // Field figures inside the scene box (where the fields are defined) and over all pixels.
   const double outside = eval["fields"]["labelled_pixels_outside_box_pct"];

@@ -43,5 +43,8 @@ BuildingCleanupStatistics cleanBuildingIds(PointChunk& points, int building_clas
 // buildings of their own; roofs that join at one height stay one building.
 BuildingCleanupStatistics buildingIdsFromClass(PointChunk& points, int building_class,
                                                const BuildingCleanupOptions& options);
+// The clean-up buildingIdsFromClass() is meant for: pieces 1 m apart in 3-D, fragments under 150
+// points attached within 3 m, no roof-step splits or joins (the pieces already part at steps).
+BuildingCleanupOptions classOnlyCleanupOptions();
 
 }  // namespace aerial_lift

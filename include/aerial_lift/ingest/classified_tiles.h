@@ -41,12 +41,14 @@ struct ClassifiedCloud {
   std::map<int, std::uint64_t> las_codes;  // points per LAS classification code
 };
 
-// Reads `files` (.las, or .ply with a `classification` property — or our labelled PLY, whose class
-// ids its comments map to LAS codes). The CRS is `crs_request` when given (crsFromDefinition), else
+// Reads `files` (.las, .laz, or .ply with a `classification` property — or our labelled PLY, whose
+// class ids its comments map to LAS codes). With `classes` optional, a PLY without one reads as LAS
+// code 0 (never classified): a cloud to classify. The CRS is `crs_request` when given (crsFromDefinition), else
 // each file's own (LAS: WKT or GeoTIFF keys, with a vertical key as EPSG:h+v; PLY: a "comment crs"
 // line), which must agree between tiles. Errors name the file: unreadable, no classification, no CRS
 // and no request, CRSs that differ, no points.
+enum class TileClasses { required, optional };
 ClassifiedCloud readClassifiedTiles(const std::vector<std::filesystem::path>& files, const std::string& crs_request,
-                                    const LasClassMap& class_map);
+                                    const LasClassMap& class_map, TileClasses classes = TileClasses::required);
 
 }  // namespace aerial_lift

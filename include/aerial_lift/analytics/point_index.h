@@ -1,6 +1,7 @@
 #pragma once
-// Private to the analytics module: nearest-neighbour queries on a 2-D (XY) or 3-D point set
-// (nanoflann k-d tree), as the footprint, outlier, roof raster and height steps need them.
+// Nearest-neighbour queries on a 2-D (XY) or 3-D point set (nanoflann k-d tree), as the footprint,
+// outlier, roof raster and height steps and the point classifier's neighbourhoods need them.
+// Queries are const and may run on several threads at once.
 
 #include <cstddef>
 #include <memory>
