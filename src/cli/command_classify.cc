@@ -126,12 +126,12 @@ void apply(const ClassifyApplyOptions& o) {
       throw Error("classify apply SCENE: --out, --crs and --class-map are for --points");
     const Scene scene = Scene::open(o.scene, {false});
     model.requireClasses(scene.classes(), o.model);
+    PointChunk cloud = readAllPoints(*scene.openDensePoints());
+    requireColours(model, cloud, scene.inventory().dense_path, o.model);
     Run run = Run::openOrCreate(o.run, scene, 1);
     const RunLock lock(run.folder());
     if (run.stageDone("query"))
       throw fileError(run.folder() / "run.json", "holds the fields' labelled points (query): classify into another run folder");
-    PointChunk cloud = readAllPoints(*scene.openDensePoints());
-    requireColours(model, cloud, scene.inventory().dense_path, o.model);
     classifyCloud(model, cloud);
     finishRun(run, cloud, scene.classes(), record);
     return;

@@ -97,6 +97,19 @@ TEST(ClassifiedTiles, PlyTilesWithAClassificationProperty) {
   EXPECT_EQ(cloud.las_codes.at(6), 1u);
 }
 
+TEST(ClassifiedTiles, PlyWithoutClassesReadsUnlabelledWhereClassesAreOptional) {
+  testing::TempDir dir;
+  std::ofstream(dir / "photogrammetry.ply") << "ply\nformat ascii 1.0\ncomment crs EPSG:28992\nelement vertex 2\nproperty double x\n"
+                                               "property double y\nproperty double z\nproperty uchar red\nproperty uchar green\n"
+                                               "property uchar blue\nend_header\n85010 447500 10 10 20 30\n85011 447500 0.5 40 50 60\n";
+  EXPECT_THROW(readClassifiedTiles({dir / "photogrammetry.ply"}, "", defaultMap()), Error);
+  const ClassifiedCloud cloud = readClassifiedTiles({dir / "photogrammetry.ply"}, "", defaultMap(), TileClasses::optional);
+  EXPECT_EQ(cloud.points.classes, (std::vector<std::uint8_t>{0, 0}));  // unlabelled: LAS code 0, never classified
+  EXPECT_EQ(cloud.las_codes.at(0), 2u);
+  ASSERT_EQ(cloud.points.colors.size(), 2u);
+  EXPECT_EQ(cloud.points.colors[1], (Rgb8{40, 50, 60}));
+}
+
 TEST(ClassifiedTiles, BadInputIsAOneLineErrorNamingTheFile) {
   testing::TempDir dir;
   const fs::path tile = delftTile();
