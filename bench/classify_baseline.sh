@@ -82,16 +82,11 @@ PY
   done
 fi
 
-python3 - "$OUT" <<'PY'
-import glob, json, math, os, statistics, sys
+python3 - "$OUT" "$ROOT/bench" <<'PY'
+import glob, json, os, sys
 out = sys.argv[1]
-
-def cell(values):
-    if not values:
-        return "–"
-    if len(values) == 1:
-        return f"{values[0]:.2f} (1 seed)"
-    return f"{statistics.mean(values):.2f} ± {statistics.stdev(values):.2f}"
+sys.path.insert(0, sys.argv[2])
+from eval_figures import cell, get
 
 rows = [("3-D mIoU", ("semantic", "miou"))] + [
     (f"3-D IoU {c}", ("semantic", "class_iou", c)) for c in ("building", "ground", "car", "tree")] + [
@@ -103,14 +98,10 @@ for preset in sorted({os.path.basename(d).split("_seed")[0] for d in glob.glob(o
     seeds = [int(f.split("_seed")[1].split("/")[0]) for f in files]
     evals = [json.load(open(f)).get("points", {}) for f in files]
     for label, path in rows:
-        values = []
-        for e in evals:
-            for key in path:
-                e = e.get(key, {}) if isinstance(e, dict) else {}
-            values.append(e if isinstance(e, (int, float)) else float("nan"))
-        held_in = [v for s, v in zip(seeds, values) if s <= 3 and not math.isnan(v)]
+        values = [get(e, *path) for e in evals]
+        held_in = [v for s, v in zip(seeds, values) if s <= 3]
         per_seed = ", ".join(f"{s}: {v:.2f}" for s, v in zip(seeds, values))
-        lines.append(f"| {preset}: {label} | 1–3 | {cell(held_in)} | {per_seed} |")
+        lines.append(f"| {preset}: {label} | 1–3 | {cell(held_in, ' (1 seed)')} | {per_seed} |")
         result["synthetic"].setdefault(preset, {})[label] = dict(zip(map(str, seeds), values))
 lines += ["", "| Delft AHN3 (trained on the other part) | points | IoU building | IoU ground | IoU other (class 1) | mIoU | buildings from the class |",
           "|---|---|---|---|---|---|---|"]

@@ -77,16 +77,11 @@ evaluate() {  # run folder -> its eval JSON next to it
 done
 [ "$RUN_PIPELINE" = 1 ] && AERIAL_LIFT="$AL" "$ROOT/bench/classify_baseline.sh" --out "$OUT" --presets "$PRESETS" --seeds "$SEEDS" > /dev/null
 
-python3 - "$OUT" <<'PY'
-import glob, json, math, os, statistics, sys
+python3 - "$OUT" "$ROOT/bench" <<'PY'
+import glob, json, math, os, sys
 out = sys.argv[1]
-
-def get(d, *path):
-    for key in path:
-        if not isinstance(d, dict) or key not in d:
-            return float("nan")
-        d = d[key]
-    return d if isinstance(d, (int, float)) else float("nan")
+sys.path.insert(0, sys.argv[2])
+from eval_figures import cell, get
 
 rows = [  # (table, row label, file, json path)
     ("Tab. 2 labels", "2-D mIoU, raw labels (all views)", "run", ("raw_labels", "semantic_all_views", "miou")),
@@ -144,12 +139,7 @@ for table, label, run, path in rows:
                 if not math.isnan(v):
                     values.append(v)
         row[preset] = values
-        if not values:
-            cells.append("-")
-        elif len(values) == 1:
-            cells.append(f"{values[0]:.2f}")
-        else:
-            cells.append(f"{statistics.mean(values):.2f} ± {statistics.stdev(values):.2f}")
+        cells.append(cell(values))
     result["rows"].append(row)
     lines.append(f"| {table} | {label} | " + " | ".join(cells) + " |")
 for preset in presets:

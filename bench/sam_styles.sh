@@ -69,16 +69,11 @@ PY
   done
 done
 
-python3 - "$OUT" <<'PY'
-import glob, json, math, os, statistics, sys
+python3 - "$OUT" "$ROOT/bench" <<'PY'
+import glob, json, math, os, sys
 out = sys.argv[1]
-
-def get(d, *path):
-    for key in path:
-        if not isinstance(d, dict) or key not in d:
-            return float("nan")
-        d = d[key]
-    return d if isinstance(d, (int, float)) else float("nan")
+sys.path.insert(0, sys.argv[2])
+from eval_figures import cell, get
 
 figures = [  # (label, json path)
     ("PQ^scene over the points", ("points", "building_pq", "pq")),
@@ -108,12 +103,7 @@ for config in configs:
     for label, path in figures:
         values = [v for v in (get(d, *path) for d in data) if not math.isnan(v)]
         result["configurations"][config][label] = values
-        if not values:
-            table[config][label] = "-"
-        elif len(values) == 1:
-            table[config][label] = f"{values[0]:.2f} (seed {seeds[0]})"
-        else:
-            table[config][label] = f"{statistics.mean(values):.2f} ± {statistics.stdev(values):.2f}"
+        table[config][label] = cell(values, f" (seed {seeds[0]})")
 for label, _ in figures:
     lines.append(f"| {label} | " + " | ".join(table[c][label] for c in configs) + " |")
 lines.append("| seeds | " + " | ".join(", ".join(result["configurations"][c]["seeds"]) for c in configs) + " |")

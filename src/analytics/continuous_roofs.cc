@@ -7,6 +7,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "aerial_lift/core/union_find.h"
+
 namespace aerial_lift {
 namespace {
 
@@ -123,25 +125,23 @@ int joinContinuousRoofs(PointChunk& points, const ContinuousRoofOptions& options
     }
   }
   // Union of the ids whose border is mostly continuous; a set keeps its smallest id.
-  std::unordered_map<std::uint32_t, std::uint32_t> parent;
-  auto find = [&](std::uint32_t x) {
-    while (parent.count(x) && parent[x] != x) x = parent[x];
-    return x;
-  };
+  const std::uint32_t largest_id = points.building_ids.empty()
+                                       ? 0
+                                       : *std::max_element(points.building_ids.begin(), points.building_ids.end());
+  UnionFind sets(std::size_t{largest_id} + 1);
   int joined = 0;
   for (const auto& [ids, count] : borders) {
     if (count.pairs < options.min_border_pairs ||
         count.continuous < options.min_continuous_share * count.pairs)
       continue;
-    const std::uint32_t a = find(ids.first), b = find(ids.second);
+    const int a = sets.find(static_cast<int>(ids.first)), b = sets.find(static_cast<int>(ids.second));
     if (a == b) continue;
-    parent[std::max(a, b)] = std::min(a, b);
-    parent.try_emplace(std::min(a, b), std::min(a, b));
+    sets.join(std::max(a, b), std::min(a, b));
     ++joined;
   }
   if (joined > 0)
     for (std::uint32_t& id : points.building_ids)
-      if (id != 0) id = find(id);
+      if (id != 0) id = static_cast<std::uint32_t>(sets.find(static_cast<int>(id)));
   return joined;
 }
 
