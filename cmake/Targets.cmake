@@ -4,8 +4,8 @@ function(aerial_lift_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
   if(AERIAL_LIFT_NATIVE)
     # AVX-512 stays off: GCC 12's AVX-512 intrinsics raise false -Wmaybe-uninitialized warnings
-    # in Eigen code (GCC PR 105593), and on the AMD Zen 4 machines we run on it executes at AVX2's
-    # width anyway.
+    # in Eigen code (GCC PR 105593), and on the AMD Zen 4 machines we run on Eigen gains little from
+    # it. The one exception is the MLPs' narrow products (src/field/CMakeLists.txt).
     target_compile_options(${target} PRIVATE -march=native -mno-avx512f)
   endif()
   target_compile_definitions(${target} PRIVATE AERIAL_LIFT_VERSION="${PROJECT_VERSION}")
