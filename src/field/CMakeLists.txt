@@ -8,7 +8,7 @@ aerial_lift_library(aerial_lift_field
   DEPENDS aerial_lift_core aerial_lift_scene aerial_lift_cluster Eigen3::Eigen TBB::tbb opencv_core opencv_imgproc)
 
 # The narrow products' tiles in AVX-512 where the building machine has it (the rest of the project
-# stays at AVX2, see cmake/Targets.cmake): 16 lanes and 32 registers make them 3-4x faster there.
+# stays at AVX2, see cmake/Targets.cmake): 16 lanes and 32 registers make them 2-2.6x faster there (README, Training speed).
 # They compute the same sums in the same order as the AVX2 tiles, so the fields train to the same bits.
 if(AERIAL_LIFT_NATIVE)
   include(CheckCXXSourceCompiles)

@@ -10,7 +10,7 @@
 // The tiles (src/field/narrow_tiles.h) are AVX-512 where the building machine has it, else AVX2,
 // with the same results to the bit. Rows not a multiple of 8 (the 3-colour and 5-class output
 // layers) and builds without AVX2/FMA take Eigen's product, whose sums those layers were always
-// trained with (tiles with a masked last panel would be faster but sum in another order).
+// trained with (tiles with a masked last panel might be faster there, but sum in another order).
 
 #include <Eigen/Core>
 
