@@ -306,7 +306,7 @@ RowMajor splitAxes(const float* positions, std::size_t n) {
 }
 }  // namespace
 
-void HashGridEncoding::forward(const float* positions, std::size_t n, float* features) const {
+void HashGridEncoding::forward(const float* positions, std::size_t n, float* features, std::size_t column_stride) const {
   const int F = config_.features_per_level;
   const int dims = outputDims();
   // One level at a time per thread, so that each level's table stays in cache while all samples
@@ -333,18 +333,21 @@ void HashGridEncoding::forward(const float* positions, std::size_t n, float* fea
       }
     }
   });
-  Eigen::Map<Eigen::MatrixXf> columns(features, dims, static_cast<Eigen::Index>(n));
+  Eigen::Map<Eigen::MatrixXf, 0, Eigen::OuterStride<>> columns(features, dims, static_cast<Eigen::Index>(n),
+                                                              Eigen::OuterStride<>(static_cast<Eigen::Index>(column_stride)));
   copyColumns(columns, rows);
 }
 
 void HashGridEncoding::backward(const float* positions, std::size_t n, const float* feature_gradients,
-                                SparseGridGradient& gradient) const {
+                                std::size_t column_stride, SparseGridGradient& gradient) const {
   const int F = config_.features_per_level;
   const int dims = outputDims();
   // The gradients as feature-major rows, so that each level reads only its own.
   const RowMajor axes = splitAxes(positions, n);
   RowMajor rows(dims, static_cast<Eigen::Index>(n));
-  copyColumns(rows, Eigen::Map<const Eigen::MatrixXf>(feature_gradients, dims, static_cast<Eigen::Index>(n)));
+  copyColumns(rows, Eigen::Map<const Eigen::MatrixXf, 0, Eigen::OuterStride<>>(
+                         feature_gradients, dims, static_cast<Eigen::Index>(n),
+                         Eigen::OuterStride<>(static_cast<Eigen::Index>(column_stride))));
   const float* const axis_rows[3] = {axes.row(0).data(), axes.row(1).data(), axes.row(2).data()};
   // One thread per level: each level's gradient entries are written by a single thread.
   tbb::parallel_for(0, config_.levels, [&](int l) {

@@ -32,10 +32,9 @@ void LabelField::forward(const float* positions, const Eigen::MatrixXf& geometry
                          Eigen::MatrixXf& output, Mlp::Cache* cache) const {
   const Eigen::Index n = geometry.cols();
   input.resize(geometry_features_ + grid_.outputDims(), n);
-  Eigen::MatrixXf encoded(grid_.outputDims(), n);
-  grid_.forward(positions, static_cast<std::size_t>(n), encoded.data());
   input.topRows(geometry_features_) = geometry;
-  input.bottomRows(grid_.outputDims()) = encoded;
+  grid_.forward(positions, static_cast<std::size_t>(n), input.data() + geometry_features_,
+                static_cast<std::size_t>(input.rows()));
   network_.forward(input, output, cache);
 }
 
@@ -44,8 +43,8 @@ void LabelField::backward(const float* positions, const Eigen::MatrixXf& input, 
                           SparseGridGradient& grid_gradient) const {
   Eigen::MatrixXf d_input;
   network_.backward(input, cache, output_gradient, network_gradient, &d_input);
-  const Eigen::MatrixXf d_encoded = d_input.bottomRows(grid_.outputDims());
-  grid_.backward(positions, static_cast<std::size_t>(input.cols()), d_encoded.data(), grid_gradient);
+  grid_.backward(positions, static_cast<std::size_t>(input.cols()), d_input.data() + geometry_features_,
+                 static_cast<std::size_t>(d_input.rows()), grid_gradient);
 }
 
 }  // namespace aerial_lift

@@ -29,13 +29,13 @@ void weightedSamples(const RadianceField& field, const OccupancyGrid& occupancy,
   std::vector<std::uint32_t> active;
   for (std::uint32_t r = 0; r < n; ++r)
     if (samples.ray_begin[r + 1] > samples.ray_begin[r]) active.push_back(r);
-  struct Kept {
-    std::uint32_t sample;
-    float weight;
-    Eigen::Index column;  // in the round's features
-    std::size_t round;
-  };
-  std::vector<std::vector<Kept>> kept_of(n);
+  // Per marched sample: where its features are (round, column) if it is kept, and its weight. Flat
+  // arrays rather than a list per ray, which cost as much in the allocator as the marching itself.
+  constexpr std::uint16_t kNotKept = 0xFFFF;  // rounds grow to 64 samples: 65 534 rounds reach 4 M per ray
+  const std::size_t marched = samples.size();
+  std::vector<std::uint16_t> kept_round(marched, kNotKept);
+  std::vector<std::uint32_t> kept_column(marched);
+  std::vector<float> kept_weight(marched);
   std::vector<Eigen::MatrixXf> round_features;
   for (std::uint32_t round = kFirstRound; !active.empty(); round = std::min(kLargestRound, 2 * round)) {
     std::vector<std::uint32_t> round_begin(active.size() + 1, 0), indices;
@@ -59,7 +59,11 @@ void weightedSamples(const RadianceField& field, const OccupancyGrid& occupancy,
         const float alpha = 1.0f - std::exp(-geometry.sigma[k] * samples.delta[s]);
         const float weight = t * alpha;
         t *= 1.0f - alpha;
-        if (weight > min_weight) kept_of[r].push_back({s, weight, static_cast<Eigen::Index>(k), this_round});
+        if (weight > min_weight) {
+          kept_weight[s] = weight;
+          kept_column[s] = k;
+          kept_round[s] = static_cast<std::uint16_t>(this_round);
+        }
       }
       cursor[r] += round_begin[a + 1] - round_begin[a];
     });
@@ -74,7 +78,9 @@ void weightedSamples(const RadianceField& field, const OccupancyGrid& occupancy,
   out.ray_begin.assign(n + 1, 0);
   for (std::size_t r = 0; r < n; ++r) {
     out.opacity[r] = 1.0f - transmittance[r];
-    out.ray_begin[r + 1] = out.ray_begin[r] + static_cast<std::uint32_t>(kept_of[r].size());
+    std::uint32_t kept = 0;
+    for (std::uint32_t s = samples.ray_begin[r]; s < cursor[r]; ++s) kept += kept_round[s] != kNotKept;
+    out.ray_begin[r + 1] = out.ray_begin[r] + kept;
   }
   const std::size_t total = out.ray_begin[n];
   out.positions.resize(3 * total);
@@ -84,14 +90,15 @@ void weightedSamples(const RadianceField& field, const OccupancyGrid& occupancy,
   out.geometry.resize(field.config().geometry_features, static_cast<Eigen::Index>(total));
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t r) {
     std::uint32_t k = out.ray_begin[r];
-    for (const Kept& kept : kept_of[r]) {
+    for (std::uint32_t s = samples.ray_begin[r]; s < cursor[r]; ++s) {
+      if (kept_round[s] == kNotKept) continue;
       for (int a = 0; a < 3; ++a) {
-        out.positions[3 * k + a] = samples.positions[3 * kept.sample + a];
-        out.directions[3 * k + a] = samples.directions[3 * kept.sample + a];
+        out.positions[3 * k + a] = samples.positions[3 * s + a];
+        out.directions[3 * k + a] = samples.directions[3 * s + a];
       }
-      out.weights[k] = kept.weight;
-      out.t[k] = samples.t[kept.sample];
-      out.geometry.col(static_cast<Eigen::Index>(k)) = round_features[kept.round].col(kept.column);
+      out.weights[k] = kept_weight[s];
+      out.t[k] = samples.t[s];
+      out.geometry.col(static_cast<Eigen::Index>(k)) = round_features[kept_round[s]].col(kept_column[s]);
       ++k;
     }
   });

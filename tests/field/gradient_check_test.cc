@@ -121,6 +121,35 @@ TEST(HashGrid, BatchedAndSingleSampleGradientsAgree) {
     ASSERT_NEAR(batch.values()[k], single.values()[k], 1e-5f) << "parameter " << k;
 }
 
+// Into and out of the encoding's rows of a larger matrix (a network input with other rows above):
+// the same values and gradients as the contiguous layout, and the other rows left as they were.
+TEST(HashGrid, ColumnStrideReadsAndWritesOnlyTheEncodingsRows) {
+  const HashGridConfig config = smallHashedGrid();
+  HashGridEncoding grid(config, {5.0, 3.0, 1.0}, 9);
+  std::mt19937 random(8);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (float& p : grid.parameters()) p = unit(random) - 0.5f;
+  const int n = 29, dims = grid.outputDims(), above = 5, stride = above + dims;
+  std::vector<float> positions(3 * n), contiguous(dims * n), dy(dims * n);
+  for (float& p : positions) p = unit(random);
+  for (float& g : dy) g = unit(random) - 0.5f;
+  grid.forward(positions.data(), n, contiguous.data());
+  std::vector<float> strided(stride * n, -7.0f), strided_dy(stride * n, 123.0f);
+  grid.forward(positions.data(), n, strided.data() + above, stride);
+  for (int i = 0; i < n; ++i) {
+    for (int d = 0; d < above; ++d) ASSERT_EQ(strided[stride * i + d], -7.0f);
+    for (int d = 0; d < dims; ++d) {
+      ASSERT_EQ(strided[stride * i + above + d], contiguous[dims * i + d]) << "sample " << i << " dim " << d;
+      strided_dy[stride * i + above + d] = dy[dims * i + d];
+    }
+  }
+  SparseGridGradient expected = grid.makeGradient(), got = grid.makeGradient();
+  grid.backward(positions.data(), n, dy.data(), expected);
+  grid.backward(positions.data(), n, strided_dy.data() + above, stride, got);
+  EXPECT_EQ(got.touchedCount(), expected.touchedCount());
+  EXPECT_EQ(got.values(), expected.values());
+}
+
 TEST(GradientCheck, MlpWeightsAndInputs) {
   Mlp mlp({5, 8, 2, 3}, 3);
   std::mt19937 random(2);

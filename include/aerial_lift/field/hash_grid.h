@@ -107,11 +107,20 @@ class HashGridEncoding {
   Eigen::Vector3i resolution(int level) const { return levels_[level].resolution; }
   bool hashed(int level) const { return levels_[level].hashed; }
 
-  // positions: n samples, 3 floats each, in [0,1]^3 (clamped); features: outputDims() x n.
-  void forward(const float* positions, std::size_t n, float* features) const;
-  // feature_gradients: outputDims() x n, as forward wrote the features.
-  void backward(const float* positions, std::size_t n, const float* feature_gradients,
+  // positions: n samples, 3 floats each, in [0,1]^3 (clamped); features: outputDims() x n, sample
+  // k's at features + k * column_stride (a stride above outputDims(): the encoding's rows of a
+  // larger matrix, such as a network's input).
+  void forward(const float* positions, std::size_t n, float* features, std::size_t column_stride) const;
+  void forward(const float* positions, std::size_t n, float* features) const {
+    forward(positions, n, features, static_cast<std::size_t>(outputDims()));
+  }
+  // feature_gradients: as forward wrote the features.
+  void backward(const float* positions, std::size_t n, const float* feature_gradients, std::size_t column_stride,
                 SparseGridGradient& gradient) const;
+  void backward(const float* positions, std::size_t n, const float* feature_gradients,
+                SparseGridGradient& gradient) const {
+    backward(positions, n, feature_gradients, static_cast<std::size_t>(outputDims()), gradient);
+  }
   SparseGridGradient makeGradient() const;
 
  private:

@@ -1,9 +1,10 @@
 #pragma once
 // What the label stages see of the frozen geometry: for each ray, the samples that carry rendering
 // weight (w_i above a floor), with their weights, positions and geometry features. Heads are then
-// evaluated on these few samples only (typically 1-4 per ray), which makes the semantic and
-// instance stages cheap. Densities are evaluated in rounds and a ray stops once it is opaque (its
-// transmittance below 1e-4), so the samples hidden behind the surface cost nothing.
+// evaluated on these samples only (on the `small` demo's field 15-18 of a ray's 34-50 marched
+// samples), which makes the semantic and instance stages cheaper. Densities are evaluated in
+// rounds and a ray stops once it is opaque (its transmittance below 1e-4), so the samples hidden
+// behind the surface cost nothing.
 
 #include <Eigen/Core>
 #include <cstdint>
