@@ -2,9 +2,13 @@
 
 #include <draco/point_cloud/point_cloud.h>
 
+#include <cstdio>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include "aerial_lift/core/atomic_file.h"
+#include "aerial_lift/core/available_memory.h"
 #include "aerial_lift/core/error.h"
 #include "announced_point_set.h"
 #include "draco_support.h"
@@ -29,7 +33,24 @@ void copyValues(draco::PointCloud& cloud, int attribute, std::uint64_t first,
                                               values.data(), values.size() * sizeof(Value));
 }
 
+// The writer's points and the encoder's working copies at commit(), measured (`bench export`).
+constexpr std::uint64_t kPeakBytesPerPoint = 85;
+
+std::string gigabytes(std::uint64_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
+  return text;
+}
+
 }  // namespace
+
+void requireMemoryForDraco(const std::filesystem::path& path, std::uint64_t points, std::uint64_t available) {
+  const std::uint64_t needed = points * kPeakBytesPerPoint;
+  if (needed > available)
+    throw fileError(path, "a Draco cloud of " + std::to_string(points) + " points needs about " + gigabytes(needed) +
+                              " of memory to encode (Draco has no streamed encoder) and " + gigabytes(available) +
+                              " is available: export LAS, LAZ or PLY, which stream, or fewer points");
+}
 
 DracoWriter::DracoWriter() = default;
 DracoWriter::~DracoWriter() = default;
@@ -42,6 +63,8 @@ void DracoWriter::open(const std::filesystem::path& path, const PointSetDescript
   if (description.count > std::numeric_limits<std::uint32_t>::max())
     throw fileError(path_, "Draco holds at most 4294967295 points, the set has " +
                                std::to_string(description.count));
+  if (const std::optional<std::uint64_t> available = availableMemoryBytes())
+    requireMemoryForDraco(path_, description.count, *available);
   if (description.count > 0 && description.bounds.isEmpty())
     throw fileError(path_, "the point set description has no bounds to choose the origin from");
   announced_ = std::make_unique<AnnouncedPointSet>(path_, description);

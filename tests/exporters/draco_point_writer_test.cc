@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "aerial_lift/core/available_memory.h"
 #include "aerial_lift/geo/crs_transform.h"
 #include "aerial_lift/pointcloud/ply_reader.h"
 #include "aerial_lift/scene/class_table.h"
@@ -250,6 +251,28 @@ TEST(DracoWriter, BadInputIsAClearErrorAndLeavesNothing) {
   EXPECT_EQ(errorOf([&] { DracoWriter().open(dir / "missing" / "x.drc", description); }),
             (dir / "missing" / "x.drc").string() + ": cannot be written: folder " +
                 (dir / "missing").string() + " does not exist");
+  EXPECT_EQ(folderEntries(dir.path()), std::vector<std::string>());
+}
+
+TEST(DracoWriter, RefusesACloudTooLargeForTheMemoryBeforeWritingAnything) {
+  testing::TempDir dir;
+  const auto path = dir / "city.drc";
+  EXPECT_NO_THROW(requireMemoryForDraco(path, 10'000'000, 1'000'000'000));
+  EXPECT_EQ(errorOf([&] { requireMemoryForDraco(path, 100'000'000, 4'000'000'000); }),
+            path.string() + ": a Draco cloud of 100000000 points needs about 8.5 GB of memory to encode (Draco has "
+                            "no streamed encoder) and 4.0 GB is available: export LAS, LAZ or PLY, which stream, or "
+                            "fewer points");
+  // open() checks against what this machine has left: 4 000 M points need 340 GB.
+  const std::optional<std::uint64_t> available = availableMemoryBytes();
+  ASSERT_TRUE(available.has_value());
+  if (*available > 340'000'000'000ull) GTEST_SKIP() << "this machine has 340 GB to spare";
+  const PointChunk points = utmPoints(10);
+  PointSetDescription huge = testing::describePoints(points, testing::shenzhenGeoreference().defaultCrs(),
+                                                     ClassTable::defaults());
+  huge.count = 4'000'000'000ull;
+  EXPECT_NE(errorOf([&] { DracoWriter().open(path, huge); })
+                .find(path.string() + ": a Draco cloud of 4000000000 points needs about 340.0 GB"),
+            std::string::npos);
   EXPECT_EQ(folderEntries(dir.path()), std::vector<std::string>());
 }
 

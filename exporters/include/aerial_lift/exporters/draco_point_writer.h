@@ -37,7 +37,8 @@ class AtomicFile;
 // Memory: Draco encodes the whole cloud at once, so the writer keeps every point (20 bytes each
 // with colours and labels) and the encoder needs about 3 times that again at commit(): about 85
 // bytes a point at the peak (0.84 GB for 10 M points, `bench export`). description.count points
-// are allocated at open() and exactly that many must be written.
+// are allocated at open() and exactly that many must be written; open() refuses a set for which
+// the memory available (availableMemoryBytes) is too little, before it writes anything.
 class DracoWriter : public PointWriter {
  public:
   DracoWriter();
@@ -63,5 +64,9 @@ class DracoWriter : public PointWriter {
   std::uint64_t written_ = 0;
   Eigen::AlignedBox3d relative_bounds_;  // of the float32 positions written
 };
+
+// The check DracoWriter::open makes: throws fileError(path, ...) with the memory a Draco cloud of
+// `points` needs at its peak when that is more than `available` bytes.
+void requireMemoryForDraco(const std::filesystem::path& path, std::uint64_t points, std::uint64_t available);
 
 }  // namespace aerial_lift

@@ -1,0 +1,31 @@
+// availableMemoryBytes: some, and no more than the machine has (MemTotal).
+#include "aerial_lift/core/available_memory.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+namespace aerial_lift {
+namespace {
+
+std::uint64_t totalMemoryBytes() {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key, unit;
+  std::uint64_t kilobytes = 0;
+  while (meminfo >> key >> kilobytes >> unit)
+    if (key == "MemTotal:") return kilobytes * 1024;
+  return 0;
+}
+
+TEST(AvailableMemory, IsSomeOfTheMachinesMemory) {
+  const std::optional<std::uint64_t> available = availableMemoryBytes();
+  ASSERT_TRUE(available.has_value());
+  const std::uint64_t total = totalMemoryBytes();
+  ASSERT_GT(total, 0u);
+  EXPECT_GT(*available, 0u);
+  EXPECT_LE(*available, total);
+}
+
+}  // namespace
+}  // namespace aerial_lift
