@@ -1,6 +1,7 @@
 #include "aerial_lift/core/available_memory.h"
 
 #include <algorithm>
+#include <exception>
 #include <fstream>
 #include <string>
 

@@ -11,10 +11,8 @@ namespace {
 
 std::uint64_t totalMemoryBytes() {
   std::ifstream meminfo("/proc/meminfo");
-  std::string key, unit;
-  std::uint64_t kilobytes = 0;
-  while (meminfo >> key >> kilobytes >> unit)
-    if (key == "MemTotal:") return kilobytes * 1024;
+  for (std::string line; std::getline(meminfo, line);)
+    if (line.rfind("MemTotal:", 0) == 0) return std::stoull(line.substr(9)) * 1024;  // "MemTotal:  N kB"
   return 0;
 }
 
