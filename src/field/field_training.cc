@@ -334,6 +334,13 @@ nlohmann::json buildingPrototypes(const TrainedFields& geometry, const SceneBox&
     rendered.row(static_cast<Eigen::Index>(k)) = compositeAlongRay(samples, outputs, hits[k]).transpose();
     surface_xy[k] = box.toEnu(surfacePoint(samples, hits[k])).head<2>();
   }
+  // A linear-assignment output is compared on its slot probabilities, here as in the query
+  // (TrainedFields::instanceId): the prototypes are mean probabilities, never mean logits.
+  if (method == InstanceMethod::LinearAssignment)
+    for (Eigen::Index k = 0; k < rendered.rows(); ++k) {
+      auto row = rendered.row(k);
+      row = slotProbabilities(row.data(), head.outputs()).transpose();
+    }
   std::vector<int> clusters;
   std::string how;
   if (labels.consistent_across_views) {
@@ -358,11 +365,7 @@ nlohmann::json buildingPrototypes(const TrainedFields& geometry, const SceneBox&
     how = "HDBSCAN of the embeddings, split on the ground plan";
   } else {
     std::vector<int> slots(hits.size());
-    for (std::size_t k = 0; k < hits.size(); ++k) {
-      auto row = rendered.row(static_cast<Eigen::Index>(k));
-      row = slotProbabilities(row.data(), head.outputs()).transpose();
-      row.maxCoeff(&slots[k]);
-    }
+    for (std::size_t k = 0; k < hits.size(); ++k) rendered.row(static_cast<Eigen::Index>(k)).maxCoeff(&slots[k]);
     clusters = splitGroupsSpatially(surface_xy, slots, kPieceCell, min_cluster_size);
     how = "slots split on the ground plan";
   }

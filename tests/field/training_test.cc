@@ -8,7 +8,10 @@
 
 #include <chrono>
 #include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "aerial_lift/core/json_file.h"
 #include "aerial_lift/field/checkpoint.h"
@@ -131,6 +134,31 @@ TEST(Train, AStageAskedForOtherInputsIsRefusedNamingTheOption) {
   const auto again = runAerialLift({"train", scene, "--run", run, "--stage", "semantic"});
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_NE(again.err.find("already done"), std::string::npos) << again.err;
+}
+
+// The query compares a linear-assignment output on its slot probabilities, so the prototypes must
+// be mean probabilities too — also when the ids are consistent across views (true ids, ground-plan
+// groups), where each id is its own prototype (they were once mean logits there).
+TEST(Train, LinearAssignmentPrototypesAreSlotProbabilitiesForConsistentIds) {
+  testing::TempDir dir;
+  const std::string run = (dir / "run").string(), scene = tinyScene().string();
+  ASSERT_EQ(runAerialLift({"--quiet", "train", scene, "--run", run, "--stage", "geometry", "--iters", "20"}).exit_code, 0);
+  const auto instance = runAerialLift({"--quiet", "train", scene, "--run", run, "--stage", "instance", "--iters", "20",
+                                       "--instance-method", "assignment", "--instance-labels", "gt",
+                                       "--cluster-min-size", "5", "--cluster-samples", "4000"});
+  ASSERT_EQ(instance.exit_code, 0) << instance.err;
+  const nlohmann::json prototypes = Checkpoint::read(dir / "run" / "checkpoints" / "instance.ckpt").meta().at("prototypes");
+  ASSERT_GT(prototypes.size(), 0u);
+  for (const nlohmann::json& prototype : prototypes) {
+    const std::vector<float> centroid = prototype.at("centroid").get<std::vector<float>>();
+    ASSERT_EQ(centroid.size(), 128u);
+    double sum = 0;
+    for (float p : centroid) {
+      ASSERT_GE(p, 0.0f);
+      sum += p;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-4);
+  }
 }
 
 }  // namespace
