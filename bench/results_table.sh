@@ -83,33 +83,21 @@ out = sys.argv[1]
 sys.path.insert(0, sys.argv[2])
 from eval_figures import cell, get
 
-rows = [  # (table, row label, file, json path)
+# A figure: (run folder of the case, path in its eval JSON).
+SEMANTIC_2D = ("fields", "semantic")
+SEMANTIC_3D = ("points", "semantic")
+rows = [  # the main table: (table, row label, run, json path)
     ("Tab. 2 labels", "2-D mIoU, raw labels (all views)", "run", ("raw_labels", "semantic_all_views", "miou")),
     ("Tab. 2 labels", "2-D mIoU, fused labels (all views)", "run", ("fused_labels", "semantic_all_views", "miou")),
-    ("Tab. 2 labels", "2-D building IoU, raw labels", "run", ("raw_labels", "semantic_all_views", "building_iou")),
-    ("Tab. 2 labels", "2-D building IoU, fused labels", "run", ("fused_labels", "semantic_all_views", "building_iou")),
-    ("Tab. 3 semantic field", "2-D mIoU, field on raw labels (Semantic-NeRF)", "semantic_raw", ("fields", "semantic", "miou")),
-    ("Tab. 3 semantic field", "2-D mIoU, field on fused labels", "run", ("fields", "semantic", "miou")),
-    ("Tab. 3 semantic field", "3-D mIoU, field on raw labels", "semantic_raw", ("points", "semantic", "miou")),
-    ("Tab. 3 semantic field", "3-D mIoU, field on fused labels", "run", ("points", "semantic", "miou")),
-    ("Tab. 3 semantic field", "2-D mIoU, field on true labels", "semantic_gt", ("fields", "semantic", "miou")),
-    ("Tab. 3 semantic field", "3-D mIoU, 3-D point baseline (random trees, other seeds' true 3-D classes)", "baseline_3d", ("points", "semantic", "miou")),
-]
-for c in ("building", "ground", "car", "tree"):
-    rows += [("Tab. 3 per class", f"2-D IoU {c}, field on fused labels", "run", ("fields", "semantic", "class_iou", c)),
-             ("Tab. 3 per class", f"3-D IoU {c}, field on fused labels", "run", ("points", "semantic", "class_iou", c)),
-             ("Tab. 3 per class", f"3-D IoU {c}, 3-D point baseline", "baseline_3d", ("points", "semantic", "class_iou", c))]
-for method in ("contrastive", "assignment"):
-    rows.append(("Tab. 4 instances", f"PQ^scene 2-D, {method}, true building ids", f"instance_{method}_gt", ("fields", "instance_pq", "pq")))
-for method in ("contrastive", "assignment"):
-    for labels, name in (("sam", "SAM masks"), ("filtered", "+ geometry filter"),
-                         ("per_view", "+ filter + cross-view per view (Algorithm 1)"),
-                         ("groups", "+ filter + cross-view in the ground plan")):
-        rows.append(("Tab. 5 instances", f"PQ^scene 2-D, {method}, {name}", f"instance_{method}_{labels}", ("fields", "instance_pq", "pq")))
-        rows.append(("Tab. 5 instances", f"PQ^scene 3-D points, {method}, {name}", f"instance_{method}_{labels}", ("points", "building_pq", "pq")))
-for part, name in (("sq", "SQ"), ("rq", "RQ"), ("true_positives", "TP"), ("false_positives", "FP"), ("false_negatives", "FN")):
-    rows.append(("Tab. 5 instances", f"{name} 3-D points, contrastive, ground-plan groups", "instance_contrastive_groups", ("points", "building_pq", part)))
-rows += [
+    ("Tab. 3 semantic field", "2-D mIoU, field on raw labels (Semantic-NeRF)", "semantic_raw", SEMANTIC_2D + ("miou",)),
+    ("Tab. 3 semantic field", "2-D mIoU, field on fused labels", "run", SEMANTIC_2D + ("miou",)),
+    ("Tab. 3 semantic field", "2-D mIoU, field on true labels", "semantic_gt", SEMANTIC_2D + ("miou",)),
+    ("Tab. 3 semantic field", "3-D mIoU, field on raw labels", "semantic_raw", SEMANTIC_3D + ("miou",)),
+    ("Tab. 3 semantic field", "3-D mIoU, field on fused labels", "run", SEMANTIC_3D + ("miou",)),
+    ("Tab. 3 semantic field", "3-D mIoU, field on true labels", "semantic_gt", SEMANTIC_3D + ("miou",)),
+    ("Tab. 3 semantic field", "3-D mIoU, 3-D point baseline (random trees, other seeds' true 3-D classes)", "baseline_3d", SEMANTIC_3D + ("miou",)),
+    ("Tab. 5 instances", "PQ^scene 2-D of the masks themselves: raw SAM", "run", ("raw_labels", "sam_pq_test_views", "pq")),
+    ("Tab. 5 instances", "PQ^scene 2-D of the masks themselves: ground-plan groups", "run", ("grouped_labels", "groups", "pq")),
     ("Tab. 6 geometry", "PSNR, with MVS depth prior (dB)", "run", ("fields", "psnr")),
     ("Tab. 6 geometry", "PSNR, without depth prior (dB)", "no_depth_prior", ("fields", "psnr")),
     ("Tab. 6 geometry", "depth error % altitude, with prior", "run", ("fields", "depth_median_abs_error_pct_of_altitude")),
@@ -119,35 +107,95 @@ rows += [
     ("Buildings", "volume error % (median)", "run", ("buildings", "median_abs_volume_error_pct")),
     ("Buildings", "matched % of the survey area's", "run", ("buildings", "matched_pct")),
 ]
+# Per class: where each class's IoU is lost, from the labels to the field and the points.
+class_columns = [  # (column, run, json path before the class)
+    ("raw labels 2-D", "run", ("raw_labels", "semantic_all_views", "class_iou")),
+    ("fused labels 2-D", "run", ("fused_labels", "semantic_all_views", "class_iou")),
+    ("field on raw 2-D", "semantic_raw", SEMANTIC_2D + ("class_iou",)),
+    ("field on fused 2-D", "run", SEMANTIC_2D + ("class_iou",)),
+    ("field on true 2-D", "semantic_gt", SEMANTIC_2D + ("class_iou",)),
+    ("field on raw 3-D", "semantic_raw", SEMANTIC_3D + ("class_iou",)),
+    ("field on fused 3-D", "run", SEMANTIC_3D + ("class_iou",)),
+    ("field on true 3-D", "semantic_gt", SEMANTIC_3D + ("class_iou",)),
+    ("3-D baseline", "baseline_3d", SEMANTIC_3D + ("class_iou",)),
+]
+classes = ("building", "ground", "car", "tree")
+# Instances (Tab. 4/5): each method on each kind of masks, on the test views and over the points.
+instance_labels = [("gt", "true building ids"), ("sam", "SAM masks"), ("filtered", "+ geometry filter"),
+                   ("per_view", "+ filter + cross-view per view (Algorithm 1)"),
+                   ("groups", "+ filter + cross-view in the ground plan (default)")]
+instance_columns = [("PQ 2-D", ("fields", "instance_pq", "pq")), ("SQ 2-D", ("fields", "instance_pq", "sq")),
+                    ("RQ 2-D", ("fields", "instance_pq", "rq")), ("TP / FP / FN 2-D", None),
+                    ("PQ 3-D points", ("points", "building_pq", "pq")),
+                    ("TP / FP / FN 3-D points", None)]
 
 cases = sorted(d for d in glob.glob(os.path.join(out, "*_seed*")) if os.path.isdir(d))
 presets = sorted({os.path.basename(c).split("_seed")[0] for c in cases})
-result = {"rows": []}
-lines = ["| table | figure | " + " | ".join(f"{p} (mean ± sd over seeds)" for p in presets) + " |",
-         "|---|---|" + "---|" * len(presets)]
-for table, label, run, path in rows:
-    row = {"table": table, "figure": label}
-    cells = []
-    for preset in presets:
-        values = []
-        for case in cases:
-            if os.path.basename(case).split("_seed")[0] != preset:
-                continue
-            f = os.path.join(case, run + ".eval.json")
-            if os.path.exists(f):
-                v = get(json.load(open(f)), *path)
-                if not math.isnan(v):
-                    values.append(v)
-        row[preset] = values
-        cells.append(cell(values))
-    result["rows"].append(row)
-    lines.append(f"| {table} | {label} | " + " | ".join(cells) + " |")
+
+
+def values_of(preset, run, path):
+    """The figure of every seed of `preset` that has it."""
+    values = []
+    for case in cases:
+        if os.path.basename(case).split("_seed")[0] != preset:
+            continue
+        f = os.path.join(case, run + ".eval.json")
+        if os.path.exists(f):
+            v = get(json.load(open(f)), *path)
+            if not math.isnan(v):
+                values.append(v)
+    return values
+
+
+def counts_cell(preset, run, figures):
+    """'TP / FP / FN' as means over the seeds."""
+    means = []
+    for part in ("true_positives", "false_positives", "false_negatives"):
+        v = values_of(preset, run, figures + (part,))
+        means.append(f"{sum(v) / len(v):.1f}" if v else "-")
+    return " / ".join(means)
+
+
+result = {"seeds": {p: [os.path.basename(c).split("_seed")[1] for c in cases if os.path.basename(c).startswith(p + "_seed")]
+                    for p in presets}, "rows": []}
+lines = []
 for preset in presets:
+    lines += [f"**{preset}**, seeds {', '.join(result['seeds'][preset])}: mean ± sd over the seeds", "",
+              "| table | figure | mean ± sd |", "|---|---|---|"]
+    for table, label, run, path in rows:
+        values = values_of(preset, run, path)
+        result["rows"].append({"preset": preset, "table": table, "figure": label, "values": values})
+        lines.append(f"| {table} | {label} | {cell(values)} |")
     seconds = [int(open(c + ".demo_seconds").read()) for c in cases
                if os.path.basename(c).startswith(preset + "_seed") and os.path.exists(c + ".demo_seconds")]
     result.setdefault("demo_seconds", {})[preset] = seconds
-    lines.append(f"| Time | demo, {preset} (s) | " + ", ".join(map(str, seconds)) + " |")
+    lines.append(f"| Time | demo (s, each seed) | " + ", ".join(map(str, seconds)) + " |")
+    lines += ["", "| IoU per class | " + " | ".join(c for c, _, _ in class_columns) + " |",
+              "|---|" + "---|" * len(class_columns)]
+    for name in classes:
+        cells = []
+        for column, run, path in class_columns:
+            values = values_of(preset, run, path + (name,))
+            result["rows"].append({"preset": preset, "table": "per class", "figure": f"{name}, {column}", "values": values})
+            cells.append(cell(values))
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    lines += ["", "| PQ^scene of the instance field | labels | " + " | ".join(c for c, _ in instance_columns) + " |",
+              "|---|---|" + "---|" * len(instance_columns)]
+    for method in ("contrastive", "assignment"):
+        for labels, name in instance_labels:
+            run = f"instance_{method}_{labels}"
+            cells = []
+            for column, path in instance_columns:
+                if path is None:
+                    cells.append(counts_cell(preset, run, ("fields", "instance_pq") if "2-D" in column else ("points", "building_pq")))
+                    continue
+                values = values_of(preset, run, path)
+                result["rows"].append({"preset": preset, "table": "instances", "figure": f"{method}, {labels}, {column}",
+                                       "values": values})
+                cells.append(cell(values))
+            lines.append(f"| {method} | {name} | " + " | ".join(cells) + " |")
+    lines.append("")
 json.dump(result, open(os.path.join(out, "results.json"), "w"), indent=2)
-open(os.path.join(out, "results.md"), "w").write("\n".join(lines) + "\n")
+open(os.path.join(out, "results.md"), "w").write("\n".join(lines))
 print("\n".join(lines))
 PY
