@@ -5,7 +5,9 @@
 # instance ablation (SAM masks / + geometry filter / + filter + cross-view grouping per view or in
 # the ground plan) for both instance methods, a geometry without the depth prior, and the 3-D point
 # baseline of bench/classify_baseline.sh (trained on other seeds' cities). Every figure comes from
-# `aerial_lift eval`; the script only gathers them into OUT/results.md and OUT/results.json.
+# `aerial_lift eval`; the script only gathers them into OUT/results.md (the main figures, the IoU of
+# each class from the labels to the points, each instance method on each kind of masks) and
+# OUT/results.json (every seed's value).
 #
 #   bench/results_table.sh [--out DIR] [--presets "small medium"] [--seeds "1 2 3"] [--table-only]
 # --table-only gathers the table from the eval files already in DIR.
@@ -83,7 +85,7 @@ out = sys.argv[1]
 sys.path.insert(0, sys.argv[2])
 from eval_figures import cell, get
 
-# A figure: (run folder of the case, path in its eval JSON).
+# Where the semantic figures are in an eval JSON: on the test views (2-D), over the dense points (3-D).
 SEMANTIC_2D = ("fields", "semantic")
 SEMANTIC_3D = ("points", "semantic")
 rows = [  # the main table: (table, row label, run, json path)
@@ -124,10 +126,10 @@ classes = ("building", "ground", "car", "tree")
 instance_labels = [("gt", "true building ids"), ("sam", "SAM masks"), ("filtered", "+ geometry filter"),
                    ("per_view", "+ filter + cross-view per view (Algorithm 1)"),
                    ("groups", "+ filter + cross-view in the ground plan (default)")]
-instance_columns = [("PQ 2-D", ("fields", "instance_pq", "pq")), ("SQ 2-D", ("fields", "instance_pq", "sq")),
-                    ("RQ 2-D", ("fields", "instance_pq", "rq")), ("TP / FP / FN 2-D", None),
-                    ("PQ 3-D points", ("points", "building_pq", "pq")),
-                    ("TP / FP / FN 3-D points", None)]
+PQ_2D, PQ_3D = ("fields", "instance_pq"), ("points", "building_pq")
+instance_columns = [  # (column, figures, part; None: the TP / FP / FN counts)
+    ("PQ 2-D", PQ_2D, "pq"), ("SQ 2-D", PQ_2D, "sq"), ("RQ 2-D", PQ_2D, "rq"), ("TP / FP / FN 2-D", PQ_2D, None),
+    ("PQ 3-D points", PQ_3D, "pq"), ("TP / FP / FN 3-D points", PQ_3D, None)]
 
 cases = sorted(d for d in glob.glob(os.path.join(out, "*_seed*")) if os.path.isdir(d))
 presets = sorted({os.path.basename(c).split("_seed")[0] for c in cases})
@@ -179,17 +181,17 @@ for preset in presets:
             result["rows"].append({"preset": preset, "table": "per class", "figure": f"{name}, {column}", "values": values})
             cells.append(cell(values))
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
-    lines += ["", "| PQ^scene of the instance field | labels | " + " | ".join(c for c, _ in instance_columns) + " |",
+    lines += ["", "| PQ^scene of the instance field | labels | " + " | ".join(c for c, _, _ in instance_columns) + " |",
               "|---|---|" + "---|" * len(instance_columns)]
     for method in ("contrastive", "assignment"):
         for labels, name in instance_labels:
             run = f"instance_{method}_{labels}"
             cells = []
-            for column, path in instance_columns:
-                if path is None:
-                    cells.append(counts_cell(preset, run, ("fields", "instance_pq") if "2-D" in column else ("points", "building_pq")))
+            for column, figures, part in instance_columns:
+                if part is None:
+                    cells.append(counts_cell(preset, run, figures))
                     continue
-                values = values_of(preset, run, path)
+                values = values_of(preset, run, figures + (part,))
                 result["rows"].append({"preset": preset, "table": "instances", "figure": f"{method}, {labels}, {column}",
                                        "values": values})
                 cells.append(cell(values))
