@@ -334,13 +334,11 @@ nlohmann::json buildingPrototypes(const TrainedFields& geometry, const SceneBox&
     rendered.row(static_cast<Eigen::Index>(k)) = compositeAlongRay(samples, outputs, hits[k]).transpose();
     surface_xy[k] = box.toEnu(surfacePoint(samples, hits[k])).head<2>();
   }
-  // A linear-assignment output is compared on its slot probabilities, here as in the query
-  // (TrainedFields::instanceId): the prototypes are mean probabilities, never mean logits.
-  if (method == InstanceMethod::LinearAssignment)
-    for (Eigen::Index k = 0; k < rendered.rows(); ++k) {
-      auto row = rendered.row(k);
-      row = slotProbabilities(row.data(), head.outputs()).transpose();
-    }
+  // The prototypes are means of what the query compares (linear assignment: probabilities, never logits).
+  for (Eigen::Index k = 0; k < rendered.rows(); ++k) {
+    auto row = rendered.row(k);
+    row = comparableInstanceOutput(method, row.data(), head.outputs()).transpose();
+  }
   std::vector<int> clusters;
   std::string how;
   if (labels.consistent_across_views) {

@@ -9,12 +9,6 @@
 
 namespace aerial_lift {
 
-Eigen::VectorXf slotProbabilities(const float* logits, int slots) {
-  const Eigen::Map<const Eigen::VectorXf> value(logits, slots);
-  const Eigen::VectorXf e = (value.array() - value.maxCoeff()).exp();
-  return e / e.sum();
-}
-
 InstancePrototypes InstancePrototypes::fromClusters(const PointsRef& outputs,
                                                     const std::vector<Eigen::Vector2d>& surface_xy,
                                                     const std::vector<int>& labels, double margin_m) {

@@ -24,6 +24,13 @@ InstanceMethod instanceMethodFromName(const std::string& name) {
   throw Error("unknown instance method \"" + name + "\" (use contrastive or assignment)");
 }
 
+Eigen::VectorXf comparableInstanceOutput(InstanceMethod method, const float* output, int outputs) {
+  const Eigen::Map<const Eigen::VectorXf> value(output, outputs);
+  if (method == InstanceMethod::Contrastive) return value;
+  const Eigen::VectorXf e = (value.array() - value.maxCoeff()).exp();
+  return e / e.sum();
+}
+
 nlohmann::json InstanceTrainingConfig::toJson() const {
   return {{"method", instanceMethodName(method)},
           {"iterations", iterations},

@@ -81,9 +81,7 @@ int TrainedFields::appearanceIndex(const std::string& image_name) const {
 
 std::uint32_t TrainedFields::instanceId(const float* output, const Eigen::Vector3f& position) const {
   const Eigen::Vector2d xy = box.toEnu(position).head<2>();
-  if (instance_method == InstanceMethod::LinearAssignment)
-    return instance_prototypes.id(slotProbabilities(output, instance->outputs()).data(), xy);
-  return instance_prototypes.id(output, xy);
+  return instance_prototypes.id(comparableInstanceOutput(instance_method, output, instance->outputs()).data(), xy);
 }
 
 }  // namespace aerial_lift

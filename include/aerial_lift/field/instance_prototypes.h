@@ -16,9 +16,6 @@
 
 namespace aerial_lift {
 
-// The softmax of a linear-assignment output (slot logits): what its prototypes are compared on.
-Eigen::VectorXf slotProbabilities(const float* logits, int slots);
-
 class InstancePrototypes {
  public:
   // One prototype per cluster label 0..max of `labels` (-1 = noise, skipped): the mean output

@@ -6,6 +6,7 @@
 // SAM masks) or consistent across views (grouped masks, ground truth); a batch takes a few views
 // and many pixels of each.
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <random>
 #include <string>
@@ -22,6 +23,9 @@ namespace aerial_lift {
 enum class InstanceMethod { Contrastive, LinearAssignment };
 std::string instanceMethodName(InstanceMethod method);
 InstanceMethod instanceMethodFromName(const std::string& name);
+// What an instance field's output is compared on, by its prototypes and by the query alike: the
+// embedding itself (Contrastive Lift) or the softmax of the slot logits (linear assignment).
+Eigen::VectorXf comparableInstanceOutput(InstanceMethod method, const float* output, int outputs);
 
 struct InstanceTrainingConfig {
   InstanceMethod method = InstanceMethod::Contrastive;
