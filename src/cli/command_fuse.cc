@@ -1,5 +1,5 @@
-// aerial_lift fuse SCENE --run RUN [--segmenter CMD] [--altitude-offset 0.3|80m]: scale-adaptive
-// semantic label fusion.
+// aerial_lift fuse SCENE --run RUN [--segmenter CMD] [--altitude-offset 0.3|80m] [--no-object-vote]:
+// scale-adaptive semantic label fusion, then the cross-view vote on cars and trees.
 
 #include <filesystem>
 #include <memory>
@@ -45,6 +45,14 @@ void setupFuse(CLI::App& app, const GlobalOptions&) {
                       "How far far views move back: a fraction of the scene's extent (0.3) or metres (80m)");
   command->add_option("--labels", o->fusion.labels, "Labels to fix")->check(CLI::IsMember({"raw", "gt"}));
   command->add_option("--batch", o->fusion.batch_views, "Far views per segmenter call")->check(CLI::PositiveNumber);
+  command->add_flag("!--no-object-vote", o->fusion.vote.enabled,
+                    "Skip the cross-view vote on cars and trees through the SAM masks");
+  command->add_option("--car-vote-share", o->fusion.vote.car_share,
+                      "Share of the other views' votes that makes a SAM mask a car (default 0.15)")
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--tree-vote-share", o->fusion.vote.tree_share,
+                      "Share of the other views' votes that makes a SAM mask a tree (default 0.4)")
+      ->check(CLI::Range(0.0, 1.0));
   command->callback([o] {
     parseAltitudeOffset(o->altitude_offset, o->fusion);
     const Scene scene = Scene::open(o->scene, {false});

@@ -1,5 +1,7 @@
 #include "aerial_lift/fusion/semantic_fusion.h"
 
+#include <tbb/parallel_for.h>
+
 #include <chrono>
 #include <deque>
 #include <opencv2/imgproc.hpp>
@@ -13,6 +15,7 @@
 #include "aerial_lift/field/run.h"
 #include "aerial_lift/fusion/rendered_depth.h"
 #include "aerial_lift/fusion/segmenter_runner.h"
+#include "aerial_lift/fusion/small_object_vote.h"
 #include "aerial_lift/scene/camera_set.h"
 #include "aerial_lift/scene/scene.h"
 
@@ -84,20 +87,21 @@ void fuseSemanticLabels(const Scene& scene, Run& run, const FusionOptions& optio
   Progress::message("fuse", "far views " + std::to_string(offset) + " m behind each of " +
                                 std::to_string(views.size()) + " views");
   fs::create_directories(renderedDepthFolder(run));
-  writeDirectoryAtomically(run.labelsFolder("fused"), [&](const fs::path& folder) {
+  std::vector<DepthView> depths(views.size());
+  std::vector<cv::Mat1b> far_fused(views.size());
+  {
     Progress rendering("fuse: render near and far views", 2 * views.size(), "views");
-    Progress progress("fuse", views.size(), "views");
     for (std::size_t begin = 0; begin < views.size(); begin += options.batch_views) {
       const std::size_t end = std::min(views.size(), begin + options.batch_views);
       std::deque<Camera> pinholes;
       std::vector<View> far_views;
-      std::vector<DepthView> near, far;
+      std::vector<DepthView> far;
       std::vector<SegmenterCamera> cameras;
       std::vector<cv::Mat3b> images;
       for (std::size_t v = begin; v < end; ++v) {
         const View& view = views[v];
-        near.push_back({&view, &rays.get(*view.camera), renderer.render(view, RenderContent::kGeometryOnly).depth});
-        writeRenderedDepth(run, view, near.back().depth);
+        depths[v] = {&view, &rays.get(*view.camera), renderer.render(view, RenderContent::kGeometryOnly).depth};
+        writeRenderedDepth(run, view, depths[v].depth);
         rendering.advance();
         pinholes.push_back(pinholeOf(*view.camera, 2000000 + static_cast<std::uint32_t>(v)));
         far_views.push_back(farView(view, offset, pinholes.back()));
@@ -117,22 +121,44 @@ void fuseSemanticLabels(const Scene& scene, Run& run, const FusionOptions& optio
       }
       const std::vector<cv::Mat1b> far_labels =
           runSegmenter(options.segmenter, cameras, images, scene.classes().count(), run.folder());
-      for (std::size_t k = 0; k < far_views.size(); ++k) {
-        const View& view = views[begin + k];
-        cv::Mat1b fused = fuseWithFarLabels(labels_of(view), near[k], far_labels[k], far[k], scene.classes());
-        refineWithSamMasks(fused, scene.loadSamMasks(view), scene.classes(), options.sam_iou);
-        const fs::path file = folder / (view.stem + ".png");
-        fs::create_directories(file.parent_path());
-        writeImage(file, fused);
-        progress.advance();
-      }
+      for (std::size_t k = 0; k < far_views.size(); ++k)
+        far_fused[begin + k] = fuseWithFarLabels(labels_of(views[begin + k]), depths[begin + k], far_labels[k], far[k],
+                                                 scene.classes());
     }
+  }
+  // Cars and trees: the cross-view vote (training views only), then the paper's SAM refinement.
+  std::vector<bool> trains(views.size(), false);
+  for (const View* view : scene.trainViews()) trains[view->index] = true;
+  const auto overlaps = overlappingViews(depths, static_cast<int>(views.size()));
+  writeDirectoryAtomically(run.labelsFolder("fused"), [&](const fs::path& folder) {
+    Progress progress("fuse: cars and trees", views.size(), "views");
+    tbb::parallel_for(std::size_t(0), views.size(), [&](std::size_t v) {
+      const SamMaskSet masks = scene.loadSamMasks(views[v]);
+      std::vector<VotingView> voters;
+      for (std::size_t u : overlaps[v])
+        if (trains[u] && static_cast<int>(voters.size()) < options.vote.max_voters) voters.push_back({depths[u], &far_fused[u]});
+      cv::Mat1b fused = options.vote.enabled
+                            ? voteSmallObjects(far_fused[v], masks, depths[v], voters, scene.classes(), options.vote)
+                            : far_fused[v].clone();
+      refineWithSamMasks(fused, masks, scene.classes(), options.sam_iou);
+      const fs::path file = folder / (views[v].stem + ".png");
+      fs::create_directories(file.parent_path());
+      writeImage(file, fused);
+      progress.advance();
+    });
   });
   nlohmann::json& record = run.stage("fusion");
   record = {{"status", "done"},
             {"labels", options.labels},
             {"segmenter", options.segmenter},
             {"altitude_offset_m", offset},
+            {"small_object_vote",
+             options.vote.enabled ? nlohmann::json{{"car_share", options.vote.car_share},
+                                                   {"tree_share", options.vote.tree_share},
+                                                   {"max_car_area_m2", options.vote.max_car_area_m2},
+                                                   {"max_tree_area_m2", options.vote.max_tree_area_m2},
+                                                   {"max_voters", options.vote.max_voters}}
+                                  : nlohmann::json(false)},
             {"views", views.size()},
             {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
   run.save();

@@ -1,5 +1,7 @@
 #include "aerial_lift/fusion/view_projection.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "aerial_lift/field/training_pixels.h"
@@ -29,6 +31,31 @@ bool projectVisible(const DepthView& view, const Eigen::Vector3d& enu, Projectio
   if (!project(*view.view, enu, out)) return false;
   const float depth = view.depth(out.row, out.column);
   return depth > 0 && std::abs(depth - out.z) <= std::max(absolute, relative * out.z);
+}
+
+std::vector<std::vector<std::size_t>> overlappingViews(const std::vector<DepthView>& views, int max_neighbours) {
+  std::vector<Eigen::AlignedBox2d> footprints(views.size());
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    const cv::Mat1f& depth = views[v].depth;
+    for (int r = 0; r < depth.rows; r += 8)
+      for (int c = 0; c < depth.cols; c += 8)
+        if (depth(r, c) > 0) footprints[v].extend(backProject(views[v], r * depth.cols + c).head<2>());
+  }
+  std::vector<std::vector<std::size_t>> neighbours(views.size());
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    std::vector<std::pair<double, std::size_t>> scored;
+    for (std::size_t u = 0; u < views.size(); ++u) {
+      if (u == v || footprints[u].isEmpty() || footprints[v].isEmpty()) continue;
+      const Eigen::AlignedBox2d overlap = footprints[u].intersection(footprints[v]);
+      if (overlap.isEmpty()) continue;
+      const double ratio = overlap.volume() / std::min(footprints[u].volume(), footprints[v].volume());
+      if (ratio > 0.2) scored.emplace_back(ratio, u);
+    }
+    std::sort(scored.rbegin(), scored.rend());
+    for (std::size_t k = 0; k < scored.size() && static_cast<int>(k) < max_neighbours; ++k)
+      neighbours[v].push_back(scored[k].second);
+  }
+  return neighbours;
 }
 
 }  // namespace aerial_lift

@@ -50,10 +50,6 @@ struct GroupingView {
 cv::Mat1i groupView(const GroupingView& view, const std::vector<const GroupingView*>& neighbours,
                     const GroupingOptions& options);
 
-// Views that overlap `views[v]`: the ground footprints (XY extent of the depth points) overlap by
-// more than a fifth of the smaller one; at most max_neighbours, most overlapping first.
-std::vector<std::vector<std::size_t>> overlappingViews(const std::vector<DepthView>& views, int max_neighbours);
-
 // The `group` command: RUN/labels/<output>/<stem>.png (16-bit group ids) for every view; the
 // stage record "group:<output>" says whether the ids are the same in every view (consistent_ids).
 void groupInstanceLabels(const Scene& scene, Run& run, const GroupingOptions& options);

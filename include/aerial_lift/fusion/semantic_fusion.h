@@ -3,14 +3,16 @@
 // camera — the same camera moved backward along its optical axis, so that roofs cover less of the
 // image and the segmenter stops mistaking them for road — rendered by the radiance field and
 // segmented. The far labels are carried back to the view through the rendered depth with an
-// occlusion test (Eq. 4) and decide building versus ground; car and tree masks are then refined
-// with SAM masks (a SAM mask whose IoU with a class mask exceeds 0.5 replaces it).
+// occlusion test (Eq. 4) and decide building versus ground; cars and trees are then put to a
+// cross-view vote through the SAM masks (small_object_vote.h) and refined with SAM masks (a SAM
+// mask whose IoU with a class mask exceeds 0.5 replaces it).
 
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
+#include "aerial_lift/fusion/small_object_vote.h"
 #include "aerial_lift/fusion/view_projection.h"
 #include "aerial_lift/scene/camera.h"
 #include "aerial_lift/scene/class_table.h"
@@ -29,6 +31,7 @@ struct FusionOptions {
   std::string labels = "raw";          // the labels being fixed (raw)
   int batch_views = 64;                // far views segmented per segmenter call
   double sam_iou = 0.5;
+  SmallObjectVoteOptions vote;
 };
 
 // The far camera of a view: its centre moved by `offset` metres backward along the optical axis;

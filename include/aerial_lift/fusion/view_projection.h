@@ -1,10 +1,13 @@
 #pragma once
 // Moving between views through depth: a pixel and its depth give an ENU point; an ENU point
 // projects into a view (lens distortion included) and is visible there when the view's own depth
-// at that pixel agrees with the point's (the occlusion test of label fusion and grouping).
+// at that pixel agrees with the point's (the occlusion test of label fusion and grouping); views
+// overlap when their depth covers the same ground.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace aerial_lift {
 
@@ -30,5 +33,9 @@ bool project(const View& view, const Eigen::Vector3d& enu, Projection& out);
 // Projected and not hidden: |depth - z| <= max(absolute, relative * z).
 bool projectVisible(const DepthView& view, const Eigen::Vector3d& enu, Projection& out, double absolute = 1.0,
                     double relative = 0.02);
+
+// Views that overlap `views[v]`: the ground footprints (XY extent of the depth points) overlap by
+// more than a fifth of the smaller one; at most max_neighbours, most overlapping first.
+std::vector<std::vector<std::size_t>> overlappingViews(const std::vector<DepthView>& views, int max_neighbours);
 
 }  // namespace aerial_lift
