@@ -45,7 +45,9 @@ evaluate() {  # run folder -> its eval JSON next to it
     SCENE="$CASE/scene"
     echo "== $preset, seed $seed" >&2
     start=$(date +%s)
-    "$AL" demo --preset "$preset" --seed "$seed" --out "$CASE" > "$CASE.demo.txt"
+    # Every training stage runs to its iterations (no time budget), so that no row depends on how
+    # loaded the machine was.
+    "$AL" demo --preset "$preset" --seed "$seed" --out "$CASE" --time-budget 0 > "$CASE.demo.txt"
     echo $(( $(date +%s) - start )) > "$CASE.demo_seconds"
     cp "$CASE/run/eval.json" "$CASE/run.eval.json"
     RUN="$CASE/run"
@@ -73,7 +75,7 @@ evaluate() {  # run folder -> its eval JSON next to it
         evaluate "$CASE/instance_${method}_$labels"
       done
     done
-    "$AL" --quiet train "$SCENE" --run "$CASE/no_depth_prior" --stage geometry --no-depth-prior --time-budget 900
+    "$AL" --quiet train "$SCENE" --run "$CASE/no_depth_prior" --stage geometry --no-depth-prior --time-budget 0
     "$AL" --quiet eval "$SCENE" --run "$CASE/no_depth_prior" --json > "$CASE/no_depth_prior.eval.json"
   done
 done
